@@ -5,7 +5,7 @@
 use crate::cmd::riemann::primitive_triple;
 use crate::{CliError, args};
 use clap::{Args, ValueEnum};
-use gdisph_validation::problems::{KelvinHelmholtz, PressureEquilibrium, Problem, Sedov, ShockTube};
+use gdisph_driver::problems::{KelvinHelmholtz, PressureEquilibrium, Problem, Sedov, ShockTube};
 
 /// A test problem by name.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]

@@ -4,7 +4,7 @@
 //! parser sees most inputs, even ones go to whichever reader the content selects.
 #![no_main]
 
-use gdisph_validation::snapshot::{Format, Snapshot};
+use gdisph_snapshot::{Format, Snapshot};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {

@@ -1,11 +1,11 @@
 //! The checker commands: `gdisph reference`, `validate`, `plot` and `converge`.
 
+use gdisph_driver::problems::{Problem, ShockTube};
 use gdisph_kernel::IdealGas;
 use gdisph_kernel::riemann::{Exact, RiemannSolver, Side, State};
+use gdisph_snapshot::{MetaValue, Snapshot};
 use gdisph_tests::{gdisph, stderr, stdout, workspace_root};
 use gdisph_validation::checker::ReferenceTable;
-use gdisph_validation::problems::{Problem, ShockTube};
-use gdisph_validation::snapshot::{MetaValue, Snapshot};
 use std::path::{Path, PathBuf};
 
 fn scratch(name: &str) -> PathBuf {
@@ -171,7 +171,7 @@ fn bad_files_exit_2_naming_the_file_and_dataset() {
     bad_input(&["validate", shape.to_str().unwrap(), "--problem", "sod"], &["shape.csv:3"]);
     // An HDF5 snapshot without PartType0/Densities (written with the field marked absent).
     let mut s = Snapshot::read_csv(scratch_exact()).unwrap();
-    s.absent.insert(gdisph_validation::snapshot::Field::Densities);
+    s.absent.insert(gdisph_snapshot::Field::Densities);
     let h5 = scratch("no-densities.h5");
     s.write(&h5).unwrap();
     bad_input(&["validate", h5.to_str().unwrap()], &["no-densities.h5", "PartType0/Densities"]);
@@ -185,7 +185,7 @@ fn bad_files_exit_2_naming_the_file_and_dataset() {
 
 #[test]
 fn the_swift_sod_snapshot_is_read_and_validated() {
-    let fixture = workspace_root().join("validation/tests/data/sod1d_sphenix_cubic-spline.hdf5");
+    let fixture = workspace_root().join("kernel/snapshot/tests/data/sod1d_sphenix_cubic-spline.hdf5");
     let f = fixture.to_str().unwrap();
     let v = json(&["validate", f, "--problem", "sod", "--x0", "1", "--gamma", "5/3", "--json"]);
     assert_eq!(v["n_particles"], 900);

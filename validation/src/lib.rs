@@ -1,7 +1,11 @@
 //! # gdisph-validation
 //!
-//! Exact reference solutions, test-problem initial conditions, error norms and the reference
-//! particle driver that runs the test problems with `gdisph-kernel`.
+//! What checks the physics: exact reference solutions (Riemann, Sedov–Taylor, pressure
+//! equilibrium, Kelvin–Helmholtz mode), error norms and convergence fits, the snapshot checker,
+//! the Riemann-solver fuzzer, and the scheme and precision studies.
+//!
+//! May depend on: `gdisph-kernel`, `gdisph-snapshot`, `gdisph-driver` (the studies run it),
+//! faer, rayon. Never on the CLI.
 
 #![deny(missing_docs)]
 
@@ -9,10 +13,6 @@ pub use gdisph_kernel as kernel;
 
 pub mod analysis;
 pub mod checker;
-pub mod driver;
 pub mod exact;
 pub mod fuzz;
-pub mod problems;
-pub mod run;
-pub mod snapshot;
 pub mod study;

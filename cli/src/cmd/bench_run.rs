@@ -12,7 +12,7 @@ use crate::cmd::run::{SchemeArgs, summary_line};
 use crate::problem::{ProblemArgs, ProblemName};
 use crate::{CliError, args};
 use clap::Args;
-use gdisph_validation::run::run as run_problem;
+use gdisph_driver::run::run as run_problem;
 use gdisph_validation::study::memory;
 use serde::Serialize;
 use std::io::Write;

@@ -10,10 +10,10 @@ use crate::cmd::plot::{COLOURS, FONT, draw_err, render_png};
 use crate::cmd::run::SchemeArgs;
 use crate::problem::{ProblemArgs, ProblemName, RegionArgs};
 use clap::Args;
+use gdisph_driver::problems::Problem;
+use gdisph_driver::run::{Frame, run};
 use gdisph_validation::analysis::fit::{ConvergenceFit, convergence_order};
 use gdisph_validation::checker::{self, Options, Quantity, Report};
-use gdisph_validation::problems::Problem;
-use gdisph_validation::run::{Frame, run};
 use plotters::prelude::*;
 use serde_json::{Map, Value, json};
 use std::io::Write;
@@ -78,7 +78,7 @@ pub fn run_command(a: &ConvergeArgs, out: &mut dyn Write) -> Result<(), CliError
     let options = Options { region: a.region.region(&base.problem)?, ..Options::default() };
     let mut rows = Vec::new();
     for &n in &ns {
-        let spec = gdisph_validation::run::RunSpec { n, ..base };
+        let spec = gdisph_driver::run::RunSpec { n, ..base };
         let mut last: Option<Frame> = None;
         let summary = run(
             &spec,

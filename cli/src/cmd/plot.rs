@@ -14,11 +14,11 @@ use crate::CliError;
 use crate::cmd::validate::{read_snapshot, resolve_problem};
 use crate::problem::{ProblemArgs, ProblemName, RegionArgs};
 use clap::Args;
+use gdisph_driver::problems::Problem;
+use gdisph_snapshot::{MetaValue, Snapshot};
 use gdisph_validation::checker::{
     EquilibriumReference, SEDOV_U_MIN_LAMBDA, SedovReference, ShockTubeReference, box_lo, wrapped_x,
 };
-use gdisph_validation::problems::Problem;
-use gdisph_validation::snapshot::{MetaValue, Snapshot};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::FontStyle;

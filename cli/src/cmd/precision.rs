@@ -18,8 +18,8 @@ use crate::markdown::{Table, num};
 use crate::problem::{ProblemArgs, ProblemName, RegionArgs};
 use crate::{args, cmd};
 use clap::{Args, ValueEnum};
+use gdisph_driver::problems::Problem;
 use gdisph_validation::checker::{Options, Quantity};
-use gdisph_validation::problems::Problem;
 use gdisph_validation::study::precision::{
     Difference, ErrorStats, KERNEL_MAGNITUDE_FLOOR, kernel_precision, riemann_precision, run_difference,
 };

@@ -3,8 +3,8 @@
 use crate::problem::{ProblemArgs, ProblemName, RegionArgs};
 use crate::{CliError, args};
 use clap::Args;
+use gdisph_driver::problems::Problem;
 use gdisph_validation::checker::ReferenceTable;
-use gdisph_validation::problems::Problem;
 use std::io::Write;
 use std::path::PathBuf;
 

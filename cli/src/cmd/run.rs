@@ -3,13 +3,13 @@
 use crate::problem::{ProblemArgs, ProblemName};
 use crate::{CliError, args};
 use clap::{Args, ValueEnum};
+use gdisph_driver::driver::{RunConfig, SmoothingLength};
+use gdisph_driver::problems::LatticeKind;
+use gdisph_driver::run::{Frame, Precision, Progress, RunSpec, Summary, run};
 use gdisph_kernel::kernels::KernelKind;
 use gdisph_kernel::riemann::SolverKind;
 use gdisph_kernel::schemes::{SchemeKind, SchemeOptions};
-use gdisph_validation::driver::{RunConfig, SmoothingLength};
-use gdisph_validation::problems::LatticeKind;
-use gdisph_validation::run::{Frame, Precision, Progress, RunSpec, Summary, run};
-use gdisph_validation::snapshot::{FieldPrecision, WriteOptions};
+use gdisph_snapshot::{FieldPrecision, WriteOptions};
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 
@@ -350,7 +350,7 @@ pub fn run_command(a: &RunArgs, out: &mut dyn Write) -> Result<(), CliError> {
     );
     bar.finish();
     let summary = result.map_err(|e| match e {
-        gdisph_validation::run::RunError::Output(m) => CliError::input(m),
+        gdisph_driver::run::RunError::Output(m) => CliError::input(m),
         other => CliError::CheckFailed(other.to_string()),
     })?;
     if !a.quiet {

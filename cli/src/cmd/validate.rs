@@ -9,9 +9,9 @@
 use crate::CliError;
 use crate::problem::{ProblemArgs, ProblemName, RegionArgs};
 use clap::Args;
+use gdisph_driver::problems::{KelvinHelmholtzVariant, Problem, ShockTube};
+use gdisph_snapshot::Snapshot;
 use gdisph_validation::checker::{self, Extras, Options, Quantity, Report, Thresholds};
-use gdisph_validation::problems::{KelvinHelmholtzVariant, Problem, ShockTube};
-use gdisph_validation::snapshot::Snapshot;
 use serde_json::{Map, Value, json};
 use std::io::Write;
 use std::path::{Path, PathBuf};

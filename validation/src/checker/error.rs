@@ -3,7 +3,7 @@
 use crate::analysis::kelvin_helmholtz::KhError;
 use crate::analysis::norms::NormError;
 use crate::exact::sedov::SedovError;
-use crate::snapshot::SnapshotError;
+use gdisph_snapshot::SnapshotError;
 
 /// Why a snapshot could not be checked, or a reference could not be made.
 ///

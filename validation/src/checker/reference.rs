@@ -12,7 +12,7 @@
 use super::CheckError;
 use crate::exact::equilibrium::{self, PressureEquilibrium as ExactEquilibrium};
 use crate::exact::sedov::{PlanarEnergy, Sedov as ExactSedov, SedovParams};
-use crate::problems::{PressureEquilibrium, Sedov, ShockTube};
+use gdisph_driver::problems::{PressureEquilibrium, Sedov, ShockTube};
 use gdisph_kernel::IdealGas;
 use gdisph_kernel::riemann::{Exact, RiemannSolver, Side, StarState, State, sample};
 

@@ -31,8 +31,8 @@
 
 use super::CheckError;
 use super::reference::{SedovReference, ShockTubeReference};
-use crate::problems::{Sedov, ShockTube};
-use crate::run::GIT_REVISION;
+use gdisph_driver::problems::{Sedov, ShockTube};
+use gdisph_driver::run::GIT_REVISION;
 
 /// The first line of every table.
 pub const TITLE: &str = "gdisph reference table";

@@ -1,8 +1,8 @@
 //! The checker against snapshots made from the exact solutions.
 
 use super::*;
-use crate::problems::{KelvinHelmholtz, PressureEquilibrium, Problem, Sedov, ShockTube};
-use crate::snapshot::{Field, MetaValue, Snapshot};
+use gdisph_driver::problems::{KelvinHelmholtz, PressureEquilibrium, Problem, Sedov, ShockTube};
+use gdisph_snapshot::{Field, MetaValue, Snapshot};
 
 /// A 1D snapshot of the tube's exact solution at t on n particles of its box [x0 − 1, x0 + 1).
 fn tube_snapshot(tube: &ShockTube, t: f64, n: usize) -> Snapshot {

@@ -22,7 +22,7 @@
 //! instead and always passes unless thresholds are given (which is an error).
 
 use super::{CheckError, Quantity};
-use crate::problems::{Problem, ShockTube};
+use gdisph_driver::problems::{Problem, ShockTube};
 
 /// One threshold per compared quantity; `None` means "not checked".
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

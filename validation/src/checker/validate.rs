@@ -6,8 +6,10 @@ use super::thresholds::{Thresholds, default_fractions, problem_label};
 use super::{CheckError, Quantity, SEDOV_U_MIN_LAMBDA};
 use crate::analysis::kelvin_helmholtz::{ModeAmplitude, ParticleWeights};
 use crate::analysis::norms::{ErrorNorms, equilibrium_norms, error_norms_from_pairs};
-use crate::problems::{KelvinHelmholtz, KelvinHelmholtzVariant, PressureEquilibrium, Problem, Sedov, ShockTube};
-use crate::snapshot::{Field, Snapshot};
+use gdisph_driver::problems::{
+    KelvinHelmholtz, KelvinHelmholtzVariant, PressureEquilibrium, Problem, Sedov, ShockTube,
+};
+use gdisph_snapshot::{Field, Snapshot};
 
 /// What to check beyond the problem itself.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

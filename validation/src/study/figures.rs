@@ -11,12 +11,12 @@
 use super::{Outcome, StudyError};
 use crate::analysis::kelvin_helmholtz::growth_rate;
 use crate::checker::{Extras, ShockTubeReference, wrapped_x};
-use crate::driver::{CellGrid, Domain};
-use crate::problems::{KelvinHelmholtz, Problem, ShockTube};
-use crate::snapshot::Snapshot;
+use gdisph_driver::driver::{CellGrid, Domain};
+use gdisph_driver::problems::{KelvinHelmholtz, Problem, ShockTube};
 use gdisph_kernel::Vector;
 use gdisph_kernel::kernels::{AnyKernel, Kernel, KernelKind};
 use gdisph_kernel::riemann::Wave;
+use gdisph_snapshot::Snapshot;
 
 /// The velocity ringing behind the shocks of a shock tube.
 #[derive(Clone, Copy, Debug, PartialEq)]

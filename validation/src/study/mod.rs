@@ -1,7 +1,7 @@
 //! Studies: a problem run with several schemes, or in both precisions, each run validated
 //! against its exact solution and summarised by the figures the seed's comparisons use.
 //!
-//! - [`run_validated`]: one run ([`crate::run::run`]) whose final frame is checked
+//! - [`run_validated`]: one run ([`gdisph_driver::run::run`]) whose final frame is checked
 //!   ([`crate::checker::validate`]), with its wall time, peak heap ([`memory`]) and, for
 //!   Kelvin–Helmholtz, the mode amplitude of every output;
 //! - [`figures`]: the problem-specific figure of merit of a run (post-shock velocity ringing,
@@ -18,9 +18,9 @@ pub mod memory;
 pub mod precision;
 
 use crate::checker::{self, CheckError, Extras, Options, Report};
-use crate::problems::Problem;
-use crate::run::{Frame, Progress, RunError, RunSpec, Summary, run};
-use crate::snapshot::Snapshot;
+use gdisph_driver::problems::Problem;
+use gdisph_driver::run::{Frame, Progress, RunError, RunSpec, Summary, run};
+use gdisph_snapshot::Snapshot;
 
 /// Why a study run failed.
 #[derive(Debug, thiserror::Error)]

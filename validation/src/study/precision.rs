@@ -6,10 +6,10 @@
 
 use super::StudyError;
 use crate::checker::Quantity;
-use crate::snapshot::Snapshot;
 use gdisph_kernel::kernels::{AnyKernel, Kernel, KernelKind};
 use gdisph_kernel::riemann::{AnySolver, RiemannSolver, Side, SolverKind, State};
 use gdisph_kernel::{IdealGas, Vector};
+use gdisph_snapshot::Snapshot;
 
 /// The L1 difference of one quantity between two runs: (1/N) Σ |a_i − b_i| / max_i |b_i|.
 #[derive(Clone, Copy, Debug, PartialEq)]

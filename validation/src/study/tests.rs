@@ -6,13 +6,13 @@ use super::figures::{Figure, PostShock, post_shock, velocity_noise};
 use super::precision::run_difference;
 use super::{Entry, run_validated};
 use crate::checker::{Options, ShockTubeReference};
-use crate::driver::RunConfig;
-use crate::problems::{LatticeKind, Problem, ShockTube};
-use crate::run::{Precision, RunSpec};
-use crate::snapshot::{MetaValue, Snapshot};
 use approx::assert_abs_diff_eq;
+use gdisph_driver::driver::RunConfig;
+use gdisph_driver::problems::{LatticeKind, Problem, ShockTube};
+use gdisph_driver::run::{Precision, RunSpec};
 use gdisph_kernel::kernels::KernelKind;
 use gdisph_kernel::schemes::{SchemeKind, SchemeOptions};
+use gdisph_snapshot::{MetaValue, Snapshot};
 
 /// Sod at t = 0.2 sampled exactly at 2000 evenly spaced x in the doubled tube [−1, 1), h = 2 dx.
 fn exact_sod() -> Snapshot {

@@ -2,7 +2,7 @@
 
 mod snapshot_support;
 
-use gdisph_validation::snapshot::{Format, Snapshot, SnapshotError, WriteOptions};
+use gdisph_snapshot::{Format, Snapshot, SnapshotError, WriteOptions};
 
 /// xorshift64*: a small deterministic generator, so that a failure reproduces.
 struct Rng(u64);

@@ -3,11 +3,11 @@
 //! thread count; the pressure-equilibrium square stays at rest with DISPH and GDISPH; f32 runs
 //! compute in f32.
 
+use gdisph_driver::driver::RunConfig;
+use gdisph_driver::problems::{LatticeKind, PressureEquilibrium, Problem, ShockTube};
+use gdisph_driver::run::{Frame, Precision, RunSpec, Summary, run};
 use gdisph_kernel::kernels::KernelKind;
 use gdisph_kernel::schemes::{SchemeKind, SchemeOptions};
-use gdisph_validation::driver::RunConfig;
-use gdisph_validation::problems::{LatticeKind, PressureEquilibrium, Problem, ShockTube};
-use gdisph_validation::run::{Frame, Precision, RunSpec, Summary, run};
 
 fn spec(problem: Problem, scheme: SchemeKind, dim: usize, n: usize, t_end: f64) -> RunSpec {
     RunSpec {
@@ -128,7 +128,7 @@ fn single_precision_runs_compute_in_single_precision() {
 
 #[test]
 fn every_problem_runs_in_every_dimension_it_has() {
-    use gdisph_validation::problems::{KelvinHelmholtz, Sedov};
+    use gdisph_driver::problems::{KelvinHelmholtz, Sedov};
     let cases = [
         (Problem::ShockTube(ShockTube::strong_shock()), 1, 50, 0.002),
         (Problem::ShockTube(ShockTube::sod()), 2, 12, 0.01),

@@ -1,5 +1,11 @@
+//! # gdisph-snapshot
+//!
 //! Particle snapshots: one in-memory [`Snapshot`], read from and written to HDF5 (SWIFT/GADGET
 //! layout) and CSV.
+//!
+//! May depend on: hdf5-pure (or the system libhdf5 through hdf5-metno, feature `libhdf5`),
+//! flate2, thiserror. Never on the other gdisph crates: any SPH code can read and write
+//! these files with it.
 //!
 //! # The HDF5 layout (DESIGN.md §7)
 //!
@@ -49,6 +55,8 @@
 //! writes. [`Snapshot::from_bytes`] always uses the pure-Rust backend and is safe on untrusted
 //! input; the C library is not hardened against malformed files, so read untrusted files with
 //! the default backend.
+
+#![deny(missing_docs)]
 
 mod assemble;
 mod atomic;

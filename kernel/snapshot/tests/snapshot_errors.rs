@@ -5,7 +5,7 @@ mod snapshot_support;
 
 use std::path::{Path, PathBuf};
 
-use gdisph_validation::snapshot::{Snapshot, SnapshotError};
+use gdisph_snapshot::{Snapshot, SnapshotError};
 use hdf5_pure::AttrValue;
 use snapshot_support::{Ds, DsData, hdf5_file, ic_datasets, ic_header, sample, scratch};
 
@@ -198,7 +198,7 @@ fn validate_names_the_dataset_and_the_index() {
 
 #[test]
 fn values_too_large_for_f32_fields_are_refused_before_writing() {
-    use gdisph_validation::snapshot::{FieldPrecision, WriteOptions};
+    use gdisph_snapshot::{FieldPrecision, WriteOptions};
     let mut s = sample(1, 10);
     s.pressures.as_mut().unwrap()[6] = 1e39;
     let f32_options = WriteOptions { precision: FieldPrecision::F32, deflate: None };

@@ -3,7 +3,7 @@
 use std::path::Path;
 
 use super::COLUMNS;
-use crate::snapshot::{Field, MetaValue, Metadata, Result, Snapshot, SnapshotError};
+use crate::{Field, MetaValue, Metadata, Result, Snapshot, SnapshotError};
 
 /// Header values and metadata collected from the comment lines.
 #[derive(Default)]

@@ -2,7 +2,7 @@
 //! snapshots against the problem they were run with.
 
 use super::{KelvinHelmholtz, KelvinHelmholtzVariant, PressureEquilibrium, Problem, Sedov, ShockTube};
-use crate::snapshot::{MetaValue, Metadata};
+use gdisph_snapshot::{MetaValue, Metadata};
 
 impl Problem {
     /// The parameters as metadata: `problem` (its name) and one f64 entry per parameter

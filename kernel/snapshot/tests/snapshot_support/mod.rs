@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use gdisph_validation::snapshot::{MetaValue, Snapshot};
+use gdisph_snapshot::{MetaValue, Snapshot};
 
 /// A fresh, empty directory for one test under cargo's per-target temporary directory.
 pub fn scratch(test: &str) -> PathBuf {

@@ -2,7 +2,7 @@
 
 mod snapshot_support;
 
-use gdisph_validation::snapshot::{Field, FieldPrecision, Format, Snapshot, WriteOptions};
+use gdisph_snapshot::{Field, FieldPrecision, Format, Snapshot, WriteOptions};
 use snapshot_support::{assert_bits, assert_identical, f32_rounded, sample, scratch};
 
 #[test]
@@ -125,7 +125,7 @@ fn csv_with_a_subset_of_columns_in_any_order_fills_defaults() {
 fn csv_metadata_values_keep_their_types() {
     let text = "# gamma = 1.4\n# n = 12\n# two = 2.0\n# name = sod\n# quoted = \"12\"\n# box_size = 3\nx\n1\n";
     let s = Snapshot::from_bytes(text.as_bytes()).unwrap();
-    use gdisph_validation::snapshot::MetaValue::*;
+    use gdisph_snapshot::MetaValue::*;
     assert_eq!(s.metadata["gamma"], F64(1.4));
     assert_eq!(s.metadata["n"], I64(12));
     assert_eq!(s.metadata["two"], F64(2.0));

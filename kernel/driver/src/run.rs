@@ -4,10 +4,10 @@
 
 use crate::driver::{Counters, DriverError, RunConfig, Simulation, Totals};
 use crate::problems::{LatticeKind, Problem, ProblemError};
-use crate::snapshot::{MetaValue, Metadata, Snapshot};
 use gdisph_kernel::kernels::{AnyKernel, KernelKind};
 use gdisph_kernel::schemes::{AnyScheme, SchemeKind, SchemeOptions};
 use gdisph_kernel::{IdealGas, Real};
+use gdisph_snapshot::{MetaValue, Metadata, Snapshot};
 use std::time::Instant;
 
 /// The float type a run computes in.

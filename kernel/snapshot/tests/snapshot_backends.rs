@@ -3,7 +3,7 @@
 
 mod snapshot_support;
 
-use gdisph_validation::snapshot::{Backend, Field, FieldPrecision, Snapshot, WriteOptions};
+use gdisph_snapshot::{Backend, Field, FieldPrecision, Snapshot, WriteOptions};
 use snapshot_support::{assert_identical, fixture, hdf5_file, ic_datasets, ic_header, sample, scratch};
 
 const OPTIONS: [WriteOptions; 3] = [

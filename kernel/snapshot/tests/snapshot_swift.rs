@@ -3,7 +3,7 @@
 
 mod snapshot_support;
 
-use gdisph_validation::snapshot::{Backend, Field, Format, MetaValue, Snapshot};
+use gdisph_snapshot::{Backend, Field, Format, MetaValue, Snapshot};
 use hdf5_pure::AttrValue;
 use snapshot_support::{fixture, hdf5_file, ic_datasets, ic_header};
 

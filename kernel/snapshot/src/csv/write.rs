@@ -4,7 +4,7 @@ use std::fmt::Write;
 use std::path::Path;
 
 use super::{COLUMNS, RESERVED_KEYS};
-use crate::snapshot::{Field, MetaValue, Result, Snapshot, SnapshotError};
+use crate::{Field, MetaValue, Result, Snapshot, SnapshotError};
 
 /// The CSV text of `snapshot`, which is validated first; errors name `path`.
 pub(crate) fn render(snapshot: &Snapshot, path: &Path) -> Result<String> {
