@@ -10,9 +10,9 @@ use gdisph_driver::problems::{KelvinHelmholtz, PressureEquilibrium, Problem, Sed
 /// A test problem by name.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum ProblemName {
-    /// Sod's shock tube (seed eq. 20).
+    /// Sod's shock tube (Yuasa & Mori 2023 eq. 20).
     Sod,
-    /// The seed's strong shock, pressure ratio 10⁴ (seed eq. 21).
+    /// The seed's strong shock, pressure ratio 10⁴ (Yuasa & Mori 2023 eq. 21).
     StrongShock,
     /// Any shock tube: give `--left` and `--right`.
     Riemann,

@@ -1,4 +1,4 @@
-//! The ideal-gas equation of state P = (γ − 1) ρ u (DESIGN.md §2), with the γ-dependent
+//! The ideal-gas equation of state P = (γ − 1) ρ u (docs/equations.md §1), with the γ-dependent
 //! constants that the Riemann solvers use computed once.
 
 use crate::Real;

@@ -68,7 +68,7 @@ fn precision_of_a_problem_differs_by_round_off_not_by_the_scheme() {
         // The counting allocator of the binary measured each run.
         assert!(r["peak_heap_bytes"].as_u64().unwrap() > 0, "{r}");
         let drift = r["energy_error"].as_f64().unwrap().abs();
-        // Energy is conserved to round-off of the precision (DESIGN.md §5: the pair terms are
+        // Energy is conserved to round-off of the precision (docs/equations.md §4: the pair terms are
         // antisymmetric), over the O(10^3) kicks of the run.
         let bound = if r["precision"] == "f32" { 1e-4 } else { 1e-11 };
         assert!(drift < bound, "{r}");

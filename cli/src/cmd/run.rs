@@ -38,7 +38,7 @@ pub struct SchemeArgs {
     /// The scheme: ssph, ssph-ac, gdf, disph, gsph, gsph-case3-2, gdisph, gdisph-balsara.
     #[arg(long, value_parser = parse_scheme)]
     pub scheme: SchemeKind,
-    /// β of the modified switch F' = 1 + β(F − 1) (seed eq. 40), for gdisph-balsara.
+    /// β of the modified switch F' = 1 + β(F − 1) (Yuasa & Mori 2023 eq. 40), for gdisph-balsara.
     #[arg(long, value_parser = args::non_negative)]
     pub beta: Option<f64>,
     /// The kernel (default: gaussian for GSPH, cubic-spline otherwise).

@@ -212,7 +212,7 @@ pub fn render(problem: &Problem, results: &Results) -> String {
     s.push_str(&table.render());
     s.push_str(
         "\nKernels: the cubic spline, the Gaussian for GSPH. AV: α = 1, β = 2 (ssph-noav: none). \
-         ΔE/E: relative drift of the total energy over the run. Figures: DESIGN.md §6 and \
+         ΔE/E: relative drift of the total energy over the run. Figures: docs/equations.md §5 and \
          `gdisph_validation::study::figures`.\n",
     );
     for (label, why) in &results.failures {

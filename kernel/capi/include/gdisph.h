@@ -173,17 +173,17 @@
 #define GDISPH_WAVE_VACUUM 2
 
 /**
- * `GDISPH_SWITCH_*`: plain GDISPH, P̃ = p*_ij (seed eqs. 15–16).
+ * `GDISPH_SWITCH_*`: plain GDISPH, P̃ = p*_ij (Yuasa & Mori 2023 eqs. 15–16).
  */
 #define GDISPH_SWITCH_OFF 0
 
 /**
- * The Balsara-switched GDISPH, P̃_i = P_i + F̄ (p*_ij − P_i), F̄ = ½(F_i + F_j) (seed eqs. 17–18).
+ * The Balsara-switched GDISPH, P̃_i = P_i + F̄ (p*_ij − P_i), F̄ = ½(F_i + F_j) (Yuasa & Mori 2023 eqs. 17–18).
  */
 #define GDISPH_SWITCH_BALSARA 1
 
 /**
- * The modified switch F'_i = 1 + β (F_i − 1) in place of F_i (seed eq. 40), β = `switch_beta`.
+ * The modified switch F'_i = 1 + β (F_i − 1) in place of F_i (Yuasa & Mori 2023 eq. 40), β = `switch_beta`.
  */
 #define GDISPH_SWITCH_MODIFIED 2
 
@@ -4465,7 +4465,7 @@ int gdisph_ssph_density_finish_1d_f32(const struct gdisph_ssph_f32 *scheme,
  * dv_i/dt = −m_j [f_i P_i/ρ_i² ∇_i W_ij(h_i) + f_j P_j/ρ_j² ∇_i W_ij(h_j)] − m_j Π_ij ∇̄W_ij,
  * du_i/dt = f_i P_i/ρ_i² m_j v_ij·∇_i W_ij(h_i) + ½ m_j Π_ij v_ij·∇̄W_ij,
  * with ∇̄W_ij = ½[∇_i W_ij(h_i) + ∇_i W_ij(h_j)] and the Monaghan viscosity Π_ij of the parameters
- * (standard SPH with grad-h terms; DESIGN.md §5);
+ * (standard SPH with grad-h terms; docs/equations.md §4);
  * v_sig = c_i + c_j − 3 min(0, v_ij·r_ij/|r_ij|). The (j, i) call gives m_j dv_j/dt = −m_i dv_i/dt
  * of this pair (momentum is conserved pairwise).
  *
@@ -4654,7 +4654,7 @@ int gdisph_ssph_density_finish_2d_f32(const struct gdisph_ssph_f32 *scheme,
  * dv_i/dt = −m_j [f_i P_i/ρ_i² ∇_i W_ij(h_i) + f_j P_j/ρ_j² ∇_i W_ij(h_j)] − m_j Π_ij ∇̄W_ij,
  * du_i/dt = f_i P_i/ρ_i² m_j v_ij·∇_i W_ij(h_i) + ½ m_j Π_ij v_ij·∇̄W_ij,
  * with ∇̄W_ij = ½[∇_i W_ij(h_i) + ∇_i W_ij(h_j)] and the Monaghan viscosity Π_ij of the parameters
- * (standard SPH with grad-h terms; DESIGN.md §5);
+ * (standard SPH with grad-h terms; docs/equations.md §4);
  * v_sig = c_i + c_j − 3 min(0, v_ij·r_ij/|r_ij|). The (j, i) call gives m_j dv_j/dt = −m_i dv_i/dt
  * of this pair (momentum is conserved pairwise).
  *
@@ -4843,7 +4843,7 @@ int gdisph_ssph_density_finish_3d_f32(const struct gdisph_ssph_f32 *scheme,
  * dv_i/dt = −m_j [f_i P_i/ρ_i² ∇_i W_ij(h_i) + f_j P_j/ρ_j² ∇_i W_ij(h_j)] − m_j Π_ij ∇̄W_ij,
  * du_i/dt = f_i P_i/ρ_i² m_j v_ij·∇_i W_ij(h_i) + ½ m_j Π_ij v_ij·∇̄W_ij,
  * with ∇̄W_ij = ½[∇_i W_ij(h_i) + ∇_i W_ij(h_j)] and the Monaghan viscosity Π_ij of the parameters
- * (standard SPH with grad-h terms; DESIGN.md §5);
+ * (standard SPH with grad-h terms; docs/equations.md §4);
  * v_sig = c_i + c_j − 3 min(0, v_ij·r_ij/|r_ij|). The (j, i) call gives m_j dv_j/dt = −m_i dv_i/dt
  * of this pair (momentum is conserved pairwise).
  *
@@ -5032,7 +5032,7 @@ int gdisph_ssph_density_finish_1d_f64(const struct gdisph_ssph_f64 *scheme,
  * dv_i/dt = −m_j [f_i P_i/ρ_i² ∇_i W_ij(h_i) + f_j P_j/ρ_j² ∇_i W_ij(h_j)] − m_j Π_ij ∇̄W_ij,
  * du_i/dt = f_i P_i/ρ_i² m_j v_ij·∇_i W_ij(h_i) + ½ m_j Π_ij v_ij·∇̄W_ij,
  * with ∇̄W_ij = ½[∇_i W_ij(h_i) + ∇_i W_ij(h_j)] and the Monaghan viscosity Π_ij of the parameters
- * (standard SPH with grad-h terms; DESIGN.md §5);
+ * (standard SPH with grad-h terms; docs/equations.md §4);
  * v_sig = c_i + c_j − 3 min(0, v_ij·r_ij/|r_ij|). The (j, i) call gives m_j dv_j/dt = −m_i dv_i/dt
  * of this pair (momentum is conserved pairwise).
  *
@@ -5221,7 +5221,7 @@ int gdisph_ssph_density_finish_2d_f64(const struct gdisph_ssph_f64 *scheme,
  * dv_i/dt = −m_j [f_i P_i/ρ_i² ∇_i W_ij(h_i) + f_j P_j/ρ_j² ∇_i W_ij(h_j)] − m_j Π_ij ∇̄W_ij,
  * du_i/dt = f_i P_i/ρ_i² m_j v_ij·∇_i W_ij(h_i) + ½ m_j Π_ij v_ij·∇̄W_ij,
  * with ∇̄W_ij = ½[∇_i W_ij(h_i) + ∇_i W_ij(h_j)] and the Monaghan viscosity Π_ij of the parameters
- * (standard SPH with grad-h terms; DESIGN.md §5);
+ * (standard SPH with grad-h terms; docs/equations.md §4);
  * v_sig = c_i + c_j − 3 min(0, v_ij·r_ij/|r_ij|). The (j, i) call gives m_j dv_j/dt = −m_i dv_i/dt
  * of this pair (momentum is conserved pairwise).
  *
@@ -5410,7 +5410,7 @@ int gdisph_ssph_density_finish_3d_f64(const struct gdisph_ssph_f64 *scheme,
  * dv_i/dt = −m_j [f_i P_i/ρ_i² ∇_i W_ij(h_i) + f_j P_j/ρ_j² ∇_i W_ij(h_j)] − m_j Π_ij ∇̄W_ij,
  * du_i/dt = f_i P_i/ρ_i² m_j v_ij·∇_i W_ij(h_i) + ½ m_j Π_ij v_ij·∇̄W_ij,
  * with ∇̄W_ij = ½[∇_i W_ij(h_i) + ∇_i W_ij(h_j)] and the Monaghan viscosity Π_ij of the parameters
- * (standard SPH with grad-h terms; DESIGN.md §5);
+ * (standard SPH with grad-h terms; docs/equations.md §4);
  * v_sig = c_i + c_j − 3 min(0, v_ij·r_ij/|r_ij|). The (j, i) call gives m_j dv_j/dt = −m_i dv_i/dt
  * of this pair (momentum is conserved pairwise).
  *
@@ -5623,7 +5623,7 @@ int gdisph_disph_density_finish_1d_f32(const struct gdisph_disph_f32 *scheme,
  * m_i dv_i/dt = −[f_i P_i U_i U_j/q_i² ∇_i W_ij(h_i) + f_j P_j U_i U_j/q_j² ∇_i W_ij(h_j)] − m_i m_j Π_ij ∇̄W_ij,
  * m_i du_i/dt = f_i P_i U_i U_j/q_i² v_ij·∇_i W_ij(h_i) + ½ m_i m_j Π_ij v_ij·∇̄W_ij,
  * with U = m u, ∇̄W_ij = ½[∇_i W_ij(h_i) + ∇_i W_ij(h_j)] and the Monaghan viscosity Π_ij of the
- * parameters evaluated with ρ = q/u (Saitoh & Makino 2013; seed eqs. 12–13);
+ * parameters evaluated with ρ = q/u (Saitoh & Makino 2013; Yuasa & Mori 2023 eqs. 12–13);
  * v_sig = c_i + c_j − 3 min(0, v_ij·r_ij/|r_ij|). The (j, i) call gives m_j dv_j/dt = −m_i dv_i/dt
  * of this pair (momentum is conserved pairwise).
  *
@@ -5812,7 +5812,7 @@ int gdisph_disph_density_finish_2d_f32(const struct gdisph_disph_f32 *scheme,
  * m_i dv_i/dt = −[f_i P_i U_i U_j/q_i² ∇_i W_ij(h_i) + f_j P_j U_i U_j/q_j² ∇_i W_ij(h_j)] − m_i m_j Π_ij ∇̄W_ij,
  * m_i du_i/dt = f_i P_i U_i U_j/q_i² v_ij·∇_i W_ij(h_i) + ½ m_i m_j Π_ij v_ij·∇̄W_ij,
  * with U = m u, ∇̄W_ij = ½[∇_i W_ij(h_i) + ∇_i W_ij(h_j)] and the Monaghan viscosity Π_ij of the
- * parameters evaluated with ρ = q/u (Saitoh & Makino 2013; seed eqs. 12–13);
+ * parameters evaluated with ρ = q/u (Saitoh & Makino 2013; Yuasa & Mori 2023 eqs. 12–13);
  * v_sig = c_i + c_j − 3 min(0, v_ij·r_ij/|r_ij|). The (j, i) call gives m_j dv_j/dt = −m_i dv_i/dt
  * of this pair (momentum is conserved pairwise).
  *
@@ -6001,7 +6001,7 @@ int gdisph_disph_density_finish_3d_f32(const struct gdisph_disph_f32 *scheme,
  * m_i dv_i/dt = −[f_i P_i U_i U_j/q_i² ∇_i W_ij(h_i) + f_j P_j U_i U_j/q_j² ∇_i W_ij(h_j)] − m_i m_j Π_ij ∇̄W_ij,
  * m_i du_i/dt = f_i P_i U_i U_j/q_i² v_ij·∇_i W_ij(h_i) + ½ m_i m_j Π_ij v_ij·∇̄W_ij,
  * with U = m u, ∇̄W_ij = ½[∇_i W_ij(h_i) + ∇_i W_ij(h_j)] and the Monaghan viscosity Π_ij of the
- * parameters evaluated with ρ = q/u (Saitoh & Makino 2013; seed eqs. 12–13);
+ * parameters evaluated with ρ = q/u (Saitoh & Makino 2013; Yuasa & Mori 2023 eqs. 12–13);
  * v_sig = c_i + c_j − 3 min(0, v_ij·r_ij/|r_ij|). The (j, i) call gives m_j dv_j/dt = −m_i dv_i/dt
  * of this pair (momentum is conserved pairwise).
  *
@@ -6190,7 +6190,7 @@ int gdisph_disph_density_finish_1d_f64(const struct gdisph_disph_f64 *scheme,
  * m_i dv_i/dt = −[f_i P_i U_i U_j/q_i² ∇_i W_ij(h_i) + f_j P_j U_i U_j/q_j² ∇_i W_ij(h_j)] − m_i m_j Π_ij ∇̄W_ij,
  * m_i du_i/dt = f_i P_i U_i U_j/q_i² v_ij·∇_i W_ij(h_i) + ½ m_i m_j Π_ij v_ij·∇̄W_ij,
  * with U = m u, ∇̄W_ij = ½[∇_i W_ij(h_i) + ∇_i W_ij(h_j)] and the Monaghan viscosity Π_ij of the
- * parameters evaluated with ρ = q/u (Saitoh & Makino 2013; seed eqs. 12–13);
+ * parameters evaluated with ρ = q/u (Saitoh & Makino 2013; Yuasa & Mori 2023 eqs. 12–13);
  * v_sig = c_i + c_j − 3 min(0, v_ij·r_ij/|r_ij|). The (j, i) call gives m_j dv_j/dt = −m_i dv_i/dt
  * of this pair (momentum is conserved pairwise).
  *
@@ -6379,7 +6379,7 @@ int gdisph_disph_density_finish_2d_f64(const struct gdisph_disph_f64 *scheme,
  * m_i dv_i/dt = −[f_i P_i U_i U_j/q_i² ∇_i W_ij(h_i) + f_j P_j U_i U_j/q_j² ∇_i W_ij(h_j)] − m_i m_j Π_ij ∇̄W_ij,
  * m_i du_i/dt = f_i P_i U_i U_j/q_i² v_ij·∇_i W_ij(h_i) + ½ m_i m_j Π_ij v_ij·∇̄W_ij,
  * with U = m u, ∇̄W_ij = ½[∇_i W_ij(h_i) + ∇_i W_ij(h_j)] and the Monaghan viscosity Π_ij of the
- * parameters evaluated with ρ = q/u (Saitoh & Makino 2013; seed eqs. 12–13);
+ * parameters evaluated with ρ = q/u (Saitoh & Makino 2013; Yuasa & Mori 2023 eqs. 12–13);
  * v_sig = c_i + c_j − 3 min(0, v_ij·r_ij/|r_ij|). The (j, i) call gives m_j dv_j/dt = −m_i dv_i/dt
  * of this pair (momentum is conserved pairwise).
  *
@@ -6568,7 +6568,7 @@ int gdisph_disph_density_finish_3d_f64(const struct gdisph_disph_f64 *scheme,
  * m_i dv_i/dt = −[f_i P_i U_i U_j/q_i² ∇_i W_ij(h_i) + f_j P_j U_i U_j/q_j² ∇_i W_ij(h_j)] − m_i m_j Π_ij ∇̄W_ij,
  * m_i du_i/dt = f_i P_i U_i U_j/q_i² v_ij·∇_i W_ij(h_i) + ½ m_i m_j Π_ij v_ij·∇̄W_ij,
  * with U = m u, ∇̄W_ij = ½[∇_i W_ij(h_i) + ∇_i W_ij(h_j)] and the Monaghan viscosity Π_ij of the
- * parameters evaluated with ρ = q/u (Saitoh & Makino 2013; seed eqs. 12–13);
+ * parameters evaluated with ρ = q/u (Saitoh & Makino 2013; Yuasa & Mori 2023 eqs. 12–13);
  * v_sig = c_i + c_j − 3 min(0, v_ij·r_ij/|r_ij|). The (j, i) call gives m_j dv_j/dt = −m_i dv_i/dt
  * of this pair (momentum is conserved pairwise).
  *
@@ -6782,8 +6782,8 @@ int gdisph_gdisph_density_finish_1d_f32(const struct gdisph_gdisph_f32 *scheme,
  * m_i du_i/dt = f_i P̃_i U_i U_j/q_i² v_ij·∇_i W_ij(h_i),
  * with U = m u and P̃_i = P̃_j = p*_ij, the star pressure of the Riemann problem with i's state
  * (ρ_i, v_i·e, P_i) on the left and j's (ρ_j, v_j·e, P_j) on the right along e = (r_j − r_i)/|r_j − r_i|
- * (seed eqs. 15–16); with GDISPH_SWITCH_BALSARA P̃_k = P_k + F̄ (p*_ij − P_k), F̄ = ½(F_i + F_j)
- * (seed eqs. 17–18), with GDISPH_SWITCH_MODIFIED F̄ = ½(F'_i + F'_j), F' = 1 + β(F − 1) (seed eq. 40).
+ * (Yuasa & Mori 2023 eqs. 15–16); with GDISPH_SWITCH_BALSARA P̃_k = P_k + F̄ (p*_ij − P_k), F̄ = ½(F_i + F_j)
+ * (Yuasa & Mori 2023 eqs. 17–18), with GDISPH_SWITCH_MODIFIED F̄ = ½(F'_i + F'_j), F' = 1 + β(F − 1) (Yuasa & Mori 2023 eq. 40).
  * No artificial viscosity, and p*_ij = p*_ji (a pair at r = 0 contributes only v_sig);
  * v_sig = c_i + c_j − 3 min(0, v_ij·r_ij/|r_ij|). The (j, i) call gives m_j dv_j/dt = −m_i dv_i/dt
  * of this pair (momentum is conserved pairwise).
@@ -6974,8 +6974,8 @@ int gdisph_gdisph_density_finish_2d_f32(const struct gdisph_gdisph_f32 *scheme,
  * m_i du_i/dt = f_i P̃_i U_i U_j/q_i² v_ij·∇_i W_ij(h_i),
  * with U = m u and P̃_i = P̃_j = p*_ij, the star pressure of the Riemann problem with i's state
  * (ρ_i, v_i·e, P_i) on the left and j's (ρ_j, v_j·e, P_j) on the right along e = (r_j − r_i)/|r_j − r_i|
- * (seed eqs. 15–16); with GDISPH_SWITCH_BALSARA P̃_k = P_k + F̄ (p*_ij − P_k), F̄ = ½(F_i + F_j)
- * (seed eqs. 17–18), with GDISPH_SWITCH_MODIFIED F̄ = ½(F'_i + F'_j), F' = 1 + β(F − 1) (seed eq. 40).
+ * (Yuasa & Mori 2023 eqs. 15–16); with GDISPH_SWITCH_BALSARA P̃_k = P_k + F̄ (p*_ij − P_k), F̄ = ½(F_i + F_j)
+ * (Yuasa & Mori 2023 eqs. 17–18), with GDISPH_SWITCH_MODIFIED F̄ = ½(F'_i + F'_j), F' = 1 + β(F − 1) (Yuasa & Mori 2023 eq. 40).
  * No artificial viscosity, and p*_ij = p*_ji (a pair at r = 0 contributes only v_sig);
  * v_sig = c_i + c_j − 3 min(0, v_ij·r_ij/|r_ij|). The (j, i) call gives m_j dv_j/dt = −m_i dv_i/dt
  * of this pair (momentum is conserved pairwise).
@@ -7166,8 +7166,8 @@ int gdisph_gdisph_density_finish_3d_f32(const struct gdisph_gdisph_f32 *scheme,
  * m_i du_i/dt = f_i P̃_i U_i U_j/q_i² v_ij·∇_i W_ij(h_i),
  * with U = m u and P̃_i = P̃_j = p*_ij, the star pressure of the Riemann problem with i's state
  * (ρ_i, v_i·e, P_i) on the left and j's (ρ_j, v_j·e, P_j) on the right along e = (r_j − r_i)/|r_j − r_i|
- * (seed eqs. 15–16); with GDISPH_SWITCH_BALSARA P̃_k = P_k + F̄ (p*_ij − P_k), F̄ = ½(F_i + F_j)
- * (seed eqs. 17–18), with GDISPH_SWITCH_MODIFIED F̄ = ½(F'_i + F'_j), F' = 1 + β(F − 1) (seed eq. 40).
+ * (Yuasa & Mori 2023 eqs. 15–16); with GDISPH_SWITCH_BALSARA P̃_k = P_k + F̄ (p*_ij − P_k), F̄ = ½(F_i + F_j)
+ * (Yuasa & Mori 2023 eqs. 17–18), with GDISPH_SWITCH_MODIFIED F̄ = ½(F'_i + F'_j), F' = 1 + β(F − 1) (Yuasa & Mori 2023 eq. 40).
  * No artificial viscosity, and p*_ij = p*_ji (a pair at r = 0 contributes only v_sig);
  * v_sig = c_i + c_j − 3 min(0, v_ij·r_ij/|r_ij|). The (j, i) call gives m_j dv_j/dt = −m_i dv_i/dt
  * of this pair (momentum is conserved pairwise).
@@ -7358,8 +7358,8 @@ int gdisph_gdisph_density_finish_1d_f64(const struct gdisph_gdisph_f64 *scheme,
  * m_i du_i/dt = f_i P̃_i U_i U_j/q_i² v_ij·∇_i W_ij(h_i),
  * with U = m u and P̃_i = P̃_j = p*_ij, the star pressure of the Riemann problem with i's state
  * (ρ_i, v_i·e, P_i) on the left and j's (ρ_j, v_j·e, P_j) on the right along e = (r_j − r_i)/|r_j − r_i|
- * (seed eqs. 15–16); with GDISPH_SWITCH_BALSARA P̃_k = P_k + F̄ (p*_ij − P_k), F̄ = ½(F_i + F_j)
- * (seed eqs. 17–18), with GDISPH_SWITCH_MODIFIED F̄ = ½(F'_i + F'_j), F' = 1 + β(F − 1) (seed eq. 40).
+ * (Yuasa & Mori 2023 eqs. 15–16); with GDISPH_SWITCH_BALSARA P̃_k = P_k + F̄ (p*_ij − P_k), F̄ = ½(F_i + F_j)
+ * (Yuasa & Mori 2023 eqs. 17–18), with GDISPH_SWITCH_MODIFIED F̄ = ½(F'_i + F'_j), F' = 1 + β(F − 1) (Yuasa & Mori 2023 eq. 40).
  * No artificial viscosity, and p*_ij = p*_ji (a pair at r = 0 contributes only v_sig);
  * v_sig = c_i + c_j − 3 min(0, v_ij·r_ij/|r_ij|). The (j, i) call gives m_j dv_j/dt = −m_i dv_i/dt
  * of this pair (momentum is conserved pairwise).
@@ -7550,8 +7550,8 @@ int gdisph_gdisph_density_finish_2d_f64(const struct gdisph_gdisph_f64 *scheme,
  * m_i du_i/dt = f_i P̃_i U_i U_j/q_i² v_ij·∇_i W_ij(h_i),
  * with U = m u and P̃_i = P̃_j = p*_ij, the star pressure of the Riemann problem with i's state
  * (ρ_i, v_i·e, P_i) on the left and j's (ρ_j, v_j·e, P_j) on the right along e = (r_j − r_i)/|r_j − r_i|
- * (seed eqs. 15–16); with GDISPH_SWITCH_BALSARA P̃_k = P_k + F̄ (p*_ij − P_k), F̄ = ½(F_i + F_j)
- * (seed eqs. 17–18), with GDISPH_SWITCH_MODIFIED F̄ = ½(F'_i + F'_j), F' = 1 + β(F − 1) (seed eq. 40).
+ * (Yuasa & Mori 2023 eqs. 15–16); with GDISPH_SWITCH_BALSARA P̃_k = P_k + F̄ (p*_ij − P_k), F̄ = ½(F_i + F_j)
+ * (Yuasa & Mori 2023 eqs. 17–18), with GDISPH_SWITCH_MODIFIED F̄ = ½(F'_i + F'_j), F' = 1 + β(F − 1) (Yuasa & Mori 2023 eq. 40).
  * No artificial viscosity, and p*_ij = p*_ji (a pair at r = 0 contributes only v_sig);
  * v_sig = c_i + c_j − 3 min(0, v_ij·r_ij/|r_ij|). The (j, i) call gives m_j dv_j/dt = −m_i dv_i/dt
  * of this pair (momentum is conserved pairwise).
@@ -7742,8 +7742,8 @@ int gdisph_gdisph_density_finish_3d_f64(const struct gdisph_gdisph_f64 *scheme,
  * m_i du_i/dt = f_i P̃_i U_i U_j/q_i² v_ij·∇_i W_ij(h_i),
  * with U = m u and P̃_i = P̃_j = p*_ij, the star pressure of the Riemann problem with i's state
  * (ρ_i, v_i·e, P_i) on the left and j's (ρ_j, v_j·e, P_j) on the right along e = (r_j − r_i)/|r_j − r_i|
- * (seed eqs. 15–16); with GDISPH_SWITCH_BALSARA P̃_k = P_k + F̄ (p*_ij − P_k), F̄ = ½(F_i + F_j)
- * (seed eqs. 17–18), with GDISPH_SWITCH_MODIFIED F̄ = ½(F'_i + F'_j), F' = 1 + β(F − 1) (seed eq. 40).
+ * (Yuasa & Mori 2023 eqs. 15–16); with GDISPH_SWITCH_BALSARA P̃_k = P_k + F̄ (p*_ij − P_k), F̄ = ½(F_i + F_j)
+ * (Yuasa & Mori 2023 eqs. 17–18), with GDISPH_SWITCH_MODIFIED F̄ = ½(F'_i + F'_j), F' = 1 + β(F − 1) (Yuasa & Mori 2023 eq. 40).
  * No artificial viscosity, and p*_ij = p*_ji (a pair at r = 0 contributes only v_sig);
  * v_sig = c_i + c_j − 3 min(0, v_ij·r_ij/|r_ij|). The (j, i) call gives m_j dv_j/dt = −m_i dv_i/dt
  * of this pair (momentum is conserved pairwise).

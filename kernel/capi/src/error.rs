@@ -79,11 +79,11 @@ pub const GDISPH_WAVE_RAREFACTION: c_int = 1;
 /// No wave: the state on that side is a vacuum.
 pub const GDISPH_WAVE_VACUUM: c_int = 2;
 
-/// `GDISPH_SWITCH_*`: plain GDISPH, P̃ = p*_ij (seed eqs. 15–16).
+/// `GDISPH_SWITCH_*`: plain GDISPH, P̃ = p*_ij (Yuasa & Mori 2023 eqs. 15–16).
 pub const GDISPH_SWITCH_OFF: c_int = 0;
-/// The Balsara-switched GDISPH, P̃_i = P_i + F̄ (p*_ij − P_i), F̄ = ½(F_i + F_j) (seed eqs. 17–18).
+/// The Balsara-switched GDISPH, P̃_i = P_i + F̄ (p*_ij − P_i), F̄ = ½(F_i + F_j) (Yuasa & Mori 2023 eqs. 17–18).
 pub const GDISPH_SWITCH_BALSARA: c_int = 1;
-/// The modified switch F'_i = 1 + β (F_i − 1) in place of F_i (seed eq. 40), β = `switch_beta`.
+/// The modified switch F'_i = 1 + β (F_i − 1) in place of F_i (Yuasa & Mori 2023 eq. 40), β = `switch_beta`.
 pub const GDISPH_SWITCH_MODIFIED: c_int = 2;
 
 /// The message of each code, NUL-terminated.

@@ -4,7 +4,7 @@
 //! `GDISPH_SOLVER_*` value.
 //!
 //! Every solver completes its (p*, u*) with the exact wave relations into the same star state,
-//! and treats vacuum states, vacuum generation and cold states as answers (DESIGN.md §4).
+//! and treats vacuum states, vacuum generation and cold states as answers (docs/equations.md §3).
 
 use crate::error::{GDISPH_ERR_INVALID_ARGUMENT, GDISPH_ERR_INVALID_GAMMA, riemann_code, solver_kind};
 use crate::ffi::{check, check_mut, guard, read, write};

@@ -1047,7 +1047,7 @@ scheme!(
         "dv_i/dt = −m_j [f_i P_i/ρ_i² ∇_i W_ij(h_i) + f_j P_j/ρ_j² ∇_i W_ij(h_j)] − m_j Π_ij ∇̄W_ij,",
         "du_i/dt = f_i P_i/ρ_i² m_j v_ij·∇_i W_ij(h_i) + ½ m_j Π_ij v_ij·∇̄W_ij,",
         "with ∇̄W_ij = ½[∇_i W_ij(h_i) + ∇_i W_ij(h_j)] and the Monaghan viscosity Π_ij of the parameters",
-        "(standard SPH with grad-h terms; DESIGN.md §5);",
+        "(standard SPH with grad-h terms; docs/equations.md §4);",
     ]
 );
 scheme!(
@@ -1059,7 +1059,7 @@ scheme!(
         "m_i dv_i/dt = −[f_i P_i U_i U_j/q_i² ∇_i W_ij(h_i) + f_j P_j U_i U_j/q_j² ∇_i W_ij(h_j)] − m_i m_j Π_ij ∇̄W_ij,",
         "m_i du_i/dt = f_i P_i U_i U_j/q_i² v_ij·∇_i W_ij(h_i) + ½ m_i m_j Π_ij v_ij·∇̄W_ij,",
         "with U = m u, ∇̄W_ij = ½[∇_i W_ij(h_i) + ∇_i W_ij(h_j)] and the Monaghan viscosity Π_ij of the",
-        "parameters evaluated with ρ = q/u (Saitoh & Makino 2013; seed eqs. 12–13);",
+        "parameters evaluated with ρ = q/u (Saitoh & Makino 2013; Yuasa & Mori 2023 eqs. 12–13);",
     ]
 );
 scheme!(
@@ -1072,8 +1072,8 @@ scheme!(
         "m_i du_i/dt = f_i P̃_i U_i U_j/q_i² v_ij·∇_i W_ij(h_i),",
         "with U = m u and P̃_i = P̃_j = p*_ij, the star pressure of the Riemann problem with i's state",
         "(ρ_i, v_i·e, P_i) on the left and j's (ρ_j, v_j·e, P_j) on the right along e = (r_j − r_i)/|r_j − r_i|",
-        "(seed eqs. 15–16); with GDISPH_SWITCH_BALSARA P̃_k = P_k + F̄ (p*_ij − P_k), F̄ = ½(F_i + F_j)",
-        "(seed eqs. 17–18), with GDISPH_SWITCH_MODIFIED F̄ = ½(F'_i + F'_j), F' = 1 + β(F − 1) (seed eq. 40).",
+        "(Yuasa & Mori 2023 eqs. 15–16); with GDISPH_SWITCH_BALSARA P̃_k = P_k + F̄ (p*_ij − P_k), F̄ = ½(F_i + F_j)",
+        "(Yuasa & Mori 2023 eqs. 17–18), with GDISPH_SWITCH_MODIFIED F̄ = ½(F'_i + F'_j), F' = 1 + β(F − 1) (Yuasa & Mori 2023 eq. 40).",
         "No artificial viscosity, and p*_ij = p*_ji (a pair at r = 0 contributes only v_sig);",
     ]
 );

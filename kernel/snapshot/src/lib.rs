@@ -7,7 +7,7 @@
 //! flate2, thiserror. Never on the other gdisph crates: any SPH code can read and write
 //! these files with it.
 //!
-//! # The HDF5 layout (DESIGN.md §7)
+//! # The HDF5 layout (docs/equations.md §6)
 //!
 //! What we write, which is what SWIFT writes for its gas particles (type 0):
 //!

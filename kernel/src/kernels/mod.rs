@@ -1,4 +1,4 @@
-//! Smoothing kernels W(r, h) in one, two and three dimensions (DESIGN.md §3).
+//! Smoothing kernels W(r, h) in one, two and three dimensions (docs/equations.md §2).
 //!
 //! # The smoothing-length convention
 //!

@@ -1,7 +1,7 @@
 //! The Wendland C2, C4 and C6 kernels (Wendland 1995; Dehnen & Aly 2012, table 1).
 //!
 //! Support H = 2h. The one-dimensional forms are Wendland's ψ_{1,k} functions and differ from
-//! the two- and three-dimensional ψ_{3,k} (DESIGN.md §3). The normalisations σ_D are exact
+//! the two- and three-dimensional ψ_{3,k} (docs/equations.md §2). The normalisations σ_D are exact
 //! rationals times 1/π; the tests check them by quadrature.
 
 use super::table::{Piece, Shape, table_kernel};

@@ -1,4 +1,4 @@
-//! Riemann solvers for the one-dimensional Euler equations of an ideal gas (DESIGN.md §4).
+//! Riemann solvers for the one-dimensional Euler equations of an ideal gas (docs/equations.md §3).
 //!
 //! A Riemann problem is two constant [`State`]s, left and right, meeting at x = 0 at t = 0.
 //! Its solution is self-similar in ξ = x/t: a left wave, a contact at u*, a right wave, with

@@ -143,7 +143,7 @@ pub struct SchemeOptions {
     pub solver: SolverKind,
     /// Second-order (reconstructed) Riemann states. Default off.
     pub second_order: bool,
-    /// β of the modified switch (seed eq. 40) for `gdisph-balsara`; `None` is the plain
+    /// β of the modified switch (Yuasa & Mori 2023 eq. 40) for `gdisph-balsara`; `None` is the plain
     /// Balsara switch (β = 1).
     pub beta: Option<f64>,
 }

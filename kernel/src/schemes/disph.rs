@@ -1,4 +1,4 @@
-//! Density-independent SPH (Saitoh & Makino 2013; seed eqs. 10–13, 28–31).
+//! Density-independent SPH (Saitoh & Makino 2013; Yuasa & Mori 2023 eqs. 10–13, 28–31).
 
 use super::ssph::pressure_and_viscosity;
 use super::{Force, Pair, Scheme, SchemeError, Side, Viscosity, Weight};
@@ -8,7 +8,7 @@ use crate::{IdealGas, Real};
 /// DISPH: q_i = Σ_j U_j W_ij(h_i) = P_i/(γ − 1), U_j = m_j u_j;
 /// m_i dv_i/dt = −Σ_j [ f_i P_i U_i U_j/q_i² ∇_i W_ij(h_i) + f_j P_j U_i U_j/q_j² ∇_i W_ij(h_j) ] + AV;
 /// dU_i/dt = f_i Σ_j P_i U_i U_j/q_i² v_ij·∇_i W_ij(h_i) + AV heating,
-/// with f_i = (1 + h_i/(D q_i) Σ_j U_j ∂W_ij(h_i)/∂h_i)^{−1} (seed eq. 13). The viscosity uses
+/// with f_i = (1 + h_i/(D q_i) Σ_j U_j ∂W_ij(h_i)/∂h_i)^{−1} (Yuasa & Mori 2023 eq. 13). The viscosity uses
 /// ρ_i = m_i q_i/U_i. Pressure is smooth across a contact discontinuity, so there is no
 /// spurious surface tension; shocks still need the viscosity.
 ///

@@ -1,4 +1,4 @@
-//! Geometric density-average force SPH (Wadsley et al. 2017, Gasoline2; seed eqs. 22–27).
+//! Geometric density-average force SPH (Wadsley et al. 2017, Gasoline2; Yuasa & Mori 2023 eqs. 22–27).
 
 use super::{
     Force, Pair, Scheme, SchemeError, Side, Viscosity, Weight, approach_speed, pair_gradients, signal_velocity,
@@ -6,9 +6,9 @@ use super::{
 use crate::kernels::Kernel;
 use crate::{IdealGas, Real};
 
-/// GDF: dv_i/dt = −Σ_j m_j (P_i + P_j)/(ρ_i ρ_j) ∇̄W_ij + AV (seed eq. 26),
-/// du_i/dt = Σ_j m_j P_i/(ρ_i ρ_j) v_ij·∇̄W_ij + viscous heating (seed eq. 27),
-/// the σ = 1 form of seed eq. 25, which avoids the density gradient of SSPH's σ = 2 form.
+/// GDF: dv_i/dt = −Σ_j m_j (P_i + P_j)/(ρ_i ρ_j) ∇̄W_ij + AV (Yuasa & Mori 2023 eq. 26),
+/// du_i/dt = Σ_j m_j P_i/(ρ_i ρ_j) v_ij·∇̄W_ij + viscous heating (Yuasa & Mori 2023 eq. 27),
+/// the σ = 1 form of Yuasa & Mori 2023 eq. 25, which avoids the density gradient of SSPH's σ = 2 form.
 /// With variable h the kernel gradient is the pair mean ∇̄W_ij = ½[∇_i W_ij(h_i) + ∇_i W_ij(h_j)]
 /// (as in Gasoline2), which keeps the force antisymmetric and the energy conserved.
 ///

@@ -1,4 +1,4 @@
-//! Godunov DISPH, the seed's scheme (Yuasa & Mori 2023; seed eqs. 7–18 and 40).
+//! Godunov DISPH, the seed's scheme (Yuasa & Mori 2023; Yuasa & Mori 2023 eqs. 7–18 and 40).
 
 use super::reconstruction::{Reconstruction, pair_star_state};
 use super::volume_element::{PairPressures, pair_force, switched_pressure};
@@ -10,21 +10,21 @@ use crate::{IdealGas, Real};
 /// Whether and how GDISPH mixes the Riemann pressure with the DISPH pressure.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub enum PressureSwitch<T> {
-    /// Plain GDISPH: P̃ = p*_ij in both terms (seed eqs. 15–16).
+    /// Plain GDISPH: P̃ = p*_ij in both terms (Yuasa & Mori 2023 eqs. 15–16).
     #[default]
     Off,
-    /// The Balsara-switched form (seed eqs. 17–18): P̃_i = P_i + F̄ (p*_ij − P_i) with
+    /// The Balsara-switched form (Yuasa & Mori 2023 eqs. 17–18): P̃_i = P_i + F̄ (p*_ij − P_i) with
     /// F̄ = ½(F_i + F_j), the DISPH term plus the switched Riemann correction.
     Balsara,
-    /// The modified switch F'_i = 1 + β(F_i − 1) in place of F_i (seed eq. 40): β = 1 is the
+    /// The modified switch F'_i = 1 + β(F_i − 1) in place of F_i (Yuasa & Mori 2023 eq. 40): β = 1 is the
     /// Balsara form, β = 0 plain GDISPH. β should lie in [0, 1].
     Modified(T),
 }
 
 /// GDISPH: DISPH with the pressures replaced by the pair's Riemann pressure p*_ij,
-/// dU_i/dt = f_i Σ_j p*_ij U_i U_j/q_i² v_ij·∇_i W_ij(h_i) (seed eq. 15),
+/// dU_i/dt = f_i Σ_j p*_ij U_i U_j/q_i² v_ij·∇_i W_ij(h_i) (Yuasa & Mori 2023 eq. 15),
 /// m_i dv_i/dt = −Σ_j [ f_i p*_ij U_i U_j/q_i² ∇_i W_ij(h_i) + f_j p*_ij U_i U_j/q_j² ∇_i W_ij(h_j) ]
-/// (seed eq. 16). There is no viscosity parameter: the Riemann solver supplies the
+/// (Yuasa & Mori 2023 eq. 16). There is no viscosity parameter: the Riemann solver supplies the
 /// dissipation. The Riemann states use ρ_i = m_i q_i/U_i, P_i = (γ − 1) q_i and c_i.
 ///
 /// The default solver type is [`Anrs`](crate::riemann::Anrs), Toro's adaptive noniterative
@@ -97,7 +97,7 @@ impl<T: Real, const D: usize, S: RiemannSolver<T>> Scheme<T, D> for Gdisph<T, S>
             PressureSwitch::Off => PairPressures { i: p_star, j: p_star },
             PressureSwitch::Balsara => mixed(T::lit(0.5) * (di.balsara + dj.balsara), p_star, di.pressure, dj.pressure),
             PressureSwitch::Modified(beta) => {
-                // F' = βF + (1 − β): bit-for-bit F at β = 1 and 1 at β = 0 (seed eq. 40).
+                // F' = βF + (1 − β): bit-for-bit F at β = 1 and 1 at β = 0 (Yuasa & Mori 2023 eq. 40).
                 let modified = |f: T| beta * f + (T::one() - beta);
                 mixed(T::lit(0.5) * (modified(di.balsara) + modified(dj.balsara)), p_star, di.pressure, dj.pressure)
             }
@@ -108,7 +108,7 @@ impl<T: Real, const D: usize, S: RiemannSolver<T>> Scheme<T, D> for Gdisph<T, S>
     }
 }
 
-/// The switched pressures of seed eqs. 17–18 for the mean factor `f_bar`.
+/// The switched pressures of Yuasa & Mori 2023 eqs. 17–18 for the mean factor `f_bar`.
 #[inline(always)]
 fn mixed<T: Real>(f_bar: T, p_star: T, p_i: T, p_j: T) -> PairPressures<T> {
     PairPressures { i: switched_pressure(f_bar, p_star, p_i), j: switched_pressure(f_bar, p_star, p_j) }

@@ -1,5 +1,5 @@
 //! Godunov SPH (Inutsuka 2002) in the "Case 3" form of Cha & Whitworth (2003), and its
-//! "Case 3-2" variant (seed eqs. 32–36).
+//! "Case 3-2" variant (Yuasa & Mori 2023 eqs. 32–36).
 
 use super::reconstruction::{Reconstruction, pair_star_state};
 use super::{Force, Pair, Scheme, SchemeError, Side, Weight, approach_speed, pair_gradients, signal_velocity};
@@ -10,17 +10,17 @@ use crate::{IdealGas, Real};
 /// The velocity GSPH's energy equation uses.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum GsphEnergy {
-    /// v*_ij from the Riemann problem (seed eq. 33): u* e plus a transverse part that drops out
+    /// v*_ij from the Riemann problem (Yuasa & Mori 2023 eq. 33): u* e plus a transverse part that drops out
     /// of the dot product with the kernel gradient.
     #[default]
     Case3,
-    /// v*_ij = (v_i + v_j)/2 (seed eqs. 35–36).
+    /// v*_ij = (v_i + v_j)/2 (Yuasa & Mori 2023 eqs. 35–36).
     Case3_2,
 }
 
 /// GSPH: with B_ij = ∇_i W_ij(h_i)/ρ_i² + ∇_i W_ij(h_j)/ρ_j²,
-/// dv_i/dt = −Σ_j m_j p*_ij B_ij (seed eq. 32),
-/// du_i/dt = −Σ_j m_j p*_ij (v*_ij − v_i)·B_ij (seed eq. 33; eq. 36 for Case 3-2).
+/// dv_i/dt = −Σ_j m_j p*_ij B_ij (Yuasa & Mori 2023 eq. 32),
+/// du_i/dt = −Σ_j m_j p*_ij (v*_ij − v_i)·B_ij (Yuasa & Mori 2023 eq. 33; eq. 36 for Case 3-2).
 /// p*_ij and u*_ij come from the Riemann problem along e = (r_j − r_i)/|r_ij| with i on the
 /// left, so (v*_ij − v_i)·B_ij = (u*_ij − v_i·e)(e·B_ij). No viscosity parameter: the Riemann
 /// solver supplies the dissipation. The seed uses the Gaussian kernel with GSPH.

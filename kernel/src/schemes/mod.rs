@@ -1,4 +1,4 @@
-//! The SPH schemes as pure pair functions (DESIGN.md §5; seed eqs. 1–40).
+//! The SPH schemes as pure pair functions (docs/equations.md §4; Yuasa & Mori 2023 eqs. 1–40).
 //!
 //! Every scheme runs in the same two passes, so that a caller's loops (serial, rayon, SIMD,
 //! MPI) never depend on the scheme:
@@ -26,14 +26,14 @@
 //! m_i du_i/dt = f_i Σ_j P̃_i x_i x_j/y_i² v_ij·∇_i W_ij(h_i),
 //!
 //! with P̃_i = P_i in SSPH and DISPH, P̃_i = p*_ij in GDISPH, and the switched mixtures of
-//! seed eqs. 17, 18 and 40 (see [`volume_element`]). With x = m this is exactly the SSPH of
-//! DESIGN.md §5; with x = U it is DISPH (seed eqs. 12–13) and GDISPH (seed eqs. 15–16).
+//! Yuasa & Mori 2023 eqs. 17, 18 and 40 (see [`volume_element`]). With x = m this is exactly the SSPH of
+//! docs/equations.md §4; with x = U it is DISPH (Yuasa & Mori 2023 eqs. 12–13) and GDISPH (Yuasa & Mori 2023 eqs. 15–16).
 //!
 //! # Sign and orientation conventions
 //!
 //! r_ij = r_i − r_j, v_ij = v_i − v_j, ∇_i W_ij(h) = (r_ij/|r_ij|) ∂W/∂r. The Riemann problem
 //! of a pair is posed along e = (r_j − r_i)/|r_j − r_i| = −r_ij/|r_ij| with i on the left, so
-//! that approaching particles (v_i·e > v_j·e) meet as a compression (DESIGN.md §5).
+//! that approaching particles (v_i·e > v_j·e) meet as a compression (docs/equations.md §4).
 
 use crate::kernels::Kernel;
 use crate::{IdealGas, Real, Vector};
@@ -117,7 +117,7 @@ impl<T: Real, const D: usize> Pair<T, D> {
 pub enum Weight {
     /// x_j = m_j: y_i = ρ_i (standard SPH, GSPH, GDF).
     Mass,
-    /// x_j = U_j = m_j u_j: y_i = q_i, the energy density (DISPH, GDISPH; seed eq. 11).
+    /// x_j = U_j = m_j u_j: y_i = q_i, the energy density (DISPH, GDISPH; Yuasa & Mori 2023 eq. 11).
     InternalEnergy,
 }
 
@@ -215,7 +215,7 @@ impl<T: Real> DensitySum<T> {
 #[repr(C)]
 pub struct Derived<T> {
     /// ρ_i as the scheme's equations, the Riemann states and the snapshots use it: y_i for
-    /// [`Weight::Mass`], m_i q_i/U_i = q_i/u_i for [`Weight::InternalEnergy`] (DESIGN.md §5).
+    /// [`Weight::Mass`], m_i q_i/U_i = q_i/u_i for [`Weight::InternalEnergy`] (docs/equations.md §4).
     pub rho: T,
     /// The smoothed quantity y_i = Σ_j x_j W_ij(h_i) (ρ_i or q_i).
     pub y: T,
@@ -225,7 +225,7 @@ pub struct Derived<T> {
     pub pressure: T,
     /// c_i = √(γ P_i/ρ_i).
     pub sound_speed: T,
-    /// The grad-h factor f_i = (1 + h_i/(D y_i) ∂y_i/∂h_i)^{−1} (seed eq. 13).
+    /// The grad-h factor f_i = (1 + h_i/(D y_i) ∂y_i/∂h_i)^{−1} (Yuasa & Mori 2023 eq. 13).
     pub f_grad: T,
     /// ∇·v_i = −(1/y_i) Σ_j x_j v_ij·∇_i W_ij(h_i).
     pub div_v: T,
@@ -336,7 +336,7 @@ pub trait Scheme<T: Real, const D: usize>: Copy + Send + Sync + fmt::Debug {
         false
     }
 
-    /// The particle's derived quantities from its density sum (DESIGN.md §2 and §5).
+    /// The particle's derived quantities from its density sum (docs/equations.md §1 and §5).
     ///
     /// y_i must be positive: an error names the problem otherwise, so that a NaN never enters
     /// the force pass.
@@ -374,7 +374,7 @@ pub fn finish_density<T: Real, const D: usize>(
         return Err(SchemeError::NonPositiveDensity { value: y.as_f64() });
     }
     // ρ and P written so that each scheme's primary quantity is used without a round trip:
-    // SSPH-type P = (γ−1) ρ u, DISPH-type P = (γ−1) q (seed eq. 11), ρ = q/u.
+    // SSPH-type P = (γ−1) ρ u, DISPH-type P = (γ−1) q (Yuasa & Mori 2023 eq. 11), ρ = q/u.
     let (rho, pressure) = match weight {
         Weight::Mass => (y, gas.pressure(y, p.u)),
         Weight::InternalEnergy => (y / p.u, gas.g8 * y),

@@ -78,7 +78,7 @@ fn van_leer<T: Real>(a: T, b: T) -> T {
 }
 
 /// The pair's star pressure and velocity (p*, u*), with i on the left and j on the right along
-/// e = (r_j − r_i)/|r_ij| (DESIGN.md §5).
+/// e = (r_j − r_i)/|r_ij| (docs/equations.md §4).
 #[inline(always)]
 pub fn pair_star_state<T: Real, const D: usize, S: RiemannSolver<T>>(
     solver: &S,

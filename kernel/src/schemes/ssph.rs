@@ -1,4 +1,4 @@
-//! Standard SPH with grad-h terms and Monaghan artificial viscosity (DESIGN.md §5; seed eqs.
+//! Standard SPH with grad-h terms and Monaghan artificial viscosity (docs/equations.md §4; Yuasa & Mori 2023 eqs.
 //! 1–4; Springel & Hernquist 2002; Monaghan 1992).
 
 use super::volume_element::{PairPressures, pair_force};

@@ -284,13 +284,13 @@ fn reductions<T: Real, const D: usize>(seed: u64) {
     let particles = random_particles::<T, D>(150, seed);
     let gdisph = Gdisph::new(g, Linearised);
 
-    // GDISPH with the Balsara switch at F = 0 is DISPH without viscosity (seed eqs. 17–18).
+    // GDISPH with the Balsara switch at F = 0 is DISPH without viscosity (Yuasa & Mori 2023 eqs. 17–18).
     let zero_f = |d: &mut Derived<T>| d.balsara = T::zero();
     let switched = run(&gdisph.with_switch(PressureSwitch::Balsara), &k, &particles, None, zero_f);
     let disph = run(&Disph { gas: g, viscosity: Viscosity::off() }, &k, &particles, None, zero_f);
     assert_same_forces(&switched, &disph, "GDISPH-Balsara at F = 0 vs DISPH");
 
-    // β = 0 is plain GDISPH, β = 1 is the Balsara form (seed eq. 40).
+    // β = 0 is plain GDISPH, β = 1 is the Balsara form (Yuasa & Mori 2023 eq. 40).
     let plain = run(&gdisph, &k, &particles, None, |_| {});
     let beta0 = run(&gdisph.with_switch(PressureSwitch::Modified(T::zero())), &k, &particles, None, |_| {});
     assert_same_forces(&plain, &beta0, "β = 0 vs plain GDISPH");
@@ -396,7 +396,7 @@ fn a_uniform_lattice_at_uniform_pressure_stays_at_rest() {
     static_lattice::<f32, 3>();
 }
 
-/// The contact discontinuity of the 2D pressure-equilibrium test (DESIGN.md §6): a square of
+/// The contact discontinuity of the 2D pressure-equilibrium test (docs/equations.md §5): a square of
 /// density 4 (half the spacing, equal masses) in a background of density 1, P = 2.5
 /// everywhere, γ = 5/3, with h = η (m/ρ)^{1/2} iterated on the SPH density.
 fn contact_accelerations<S: Scheme<f64, 2>>(scheme: S) -> f64 {

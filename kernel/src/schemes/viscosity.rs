@@ -1,4 +1,4 @@
-//! Monaghan artificial viscosity and the Balsara switch (DESIGN.md §5).
+//! Monaghan artificial viscosity and the Balsara switch (docs/equations.md §4).
 
 use super::{Derived, Pair, Particle};
 use crate::{Real, Vector};

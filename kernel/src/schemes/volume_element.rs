@@ -4,8 +4,8 @@
 //! m_i du_i/dt = f_i Σ_j P̃_i x_i x_j/y_i² v_ij·∇_i W_ij(h_i).
 //!
 //! With x = m, y = ρ and P̃ = P this is SSPH with grad-h terms (Springel & Hernquist 2002;
-//! DESIGN.md §5); with x = U, y = q it is DISPH (Saitoh & Makino 2013 eqs. 18–19; seed eqs.
-//! 12–13) and, with P̃ = p*_ij, GDISPH (seed eqs. 15–16). Summing m_i v_i·dv_i/dt + m_i du_i/dt
+//! docs/equations.md §4); with x = U, y = q it is DISPH (Saitoh & Makino 2013 eqs. 18–19; Yuasa & Mori 2023 eqs.
+//! 12–13) and, with P̃ = p*_ij, GDISPH (Yuasa & Mori 2023 eqs. 15–16). Summing m_i v_i·dv_i/dt + m_i du_i/dt
 //! over all particles cancels pair by pair for any per-particle f, x, y and any P̃ with
 //! P̃_i(ij) = P̃_i(ji) (the term in P̃_i pairs with the j-side term of the (j, i) evaluation),
 //! and the momentum change of each pair is antisymmetric whenever P̃ is, so both are conserved
@@ -43,7 +43,7 @@ pub fn pair_force<T: Real, const D: usize>(
     (dv_dt, du_dt)
 }
 
-/// The switched pressure F p* + (1 − F) P of seed eqs. 17–18 and 40, written so that F = 1
+/// The switched pressure F p* + (1 − F) P of Yuasa & Mori 2023 eqs. 17–18 and 40, written so that F = 1
 /// gives p* and F = 0 gives P exactly (the reductions to GDISPH and DISPH are bit-for-bit).
 #[inline(always)]
 pub fn switched_pressure<T: Real>(f: T, p_star: T, p: T) -> T {

@@ -20,13 +20,13 @@
 use super::fit::{FitError, linear_least_squares, logarithms};
 use std::f64::consts::PI;
 
-/// The seed's perturbation wavelength: 6 wavelengths in the unit box, λ = 1/6 (DESIGN.md §6).
+/// The seed's perturbation wavelength: 6 wavelengths in the unit box, λ = 1/6 (docs/equations.md §5).
 pub const SEED_WAVELENGTH: f64 = 1.0 / 6.0;
 
 /// McNally, Lyra & Passy 2012's wavelength, λ = 0.5 (their §2, v_y ∝ sin(4πx)).
 pub const MCNALLY_WAVELENGTH: f64 = 0.5;
 
-/// The two shear interfaces of both set-ups, y = 0.25 and y = 0.75 (DESIGN.md §6; McNally et
+/// The two shear interfaces of both set-ups, y = 0.25 and y = 0.75 (docs/equations.md §5; McNally et
 /// al. 2012 §2).
 pub const INTERFACES: (f64, f64) = (0.25, 0.75);
 
@@ -279,7 +279,7 @@ pub fn growth_rate(times: &[f64], amplitudes: &[f64], window: (f64, f64)) -> Res
     })
 }
 
-/// τ_KH = λ (ρ_h + ρ_l) / (√(ρ_h ρ_l) |v_h − v_l|) (DESIGN.md §6; ≈ 0.35 for the seed's
+/// τ_KH = λ (ρ_h + ρ_l) / (√(ρ_h ρ_l) |v_h − v_l|) (docs/equations.md §5; ≈ 0.35 for the seed's
 /// λ = 1/6, ρ = 2 and 1, v = ±0.5). The linear growth rate of a sharp interface is 2π/τ_KH
 /// = k |Δv| √(ρ_h ρ_l)/(ρ_h + ρ_l). Returns `None` unless the densities are positive, the
 /// velocities differ and everything is finite.
@@ -376,7 +376,7 @@ mod tests {
 
     #[test]
     fn kh_timescale_of_the_seed() {
-        // DESIGN.md §6: τ_KH ≈ 0.35.
+        // docs/equations.md §5: τ_KH ≈ 0.35.
         let tau = kh_timescale(SEED_WAVELENGTH, 2.0, 1.0, 0.5, -0.5).unwrap();
         assert!((tau - 0.353_553_390_593_273_8).abs() < 1e-15);
         assert_eq!(kh_timescale(0.1, 1.0, 1.0, 0.5, 0.5), None);

@@ -1,4 +1,4 @@
-//! The static pressure-equilibrium state ("square test", DESIGN.md §6; Saitoh & Makino 2013).
+//! The static pressure-equilibrium state ("square test", docs/equations.md §5; Saitoh & Makino 2013).
 //!
 //! A periodic box [0, L)^D holds a dense block lower < x_k < upper (every k) of density ρ_in in a
 //! lighter medium ρ_out, at one pressure P0 everywhere and at rest. It is an exact steady state
@@ -6,7 +6,7 @@
 //! 2D set-up is ρ_in = 4, ρ_out = 1, P0 = 2.5, γ = 5/3, block 0.25 < x, y < 0.75, L = 1
 //! ([`PressureEquilibrium::default`]).
 
-/// The seed's values (DESIGN.md §6, "2D pressure equilibrium", from Yuasa & Mori 2023).
+/// The seed's values (docs/equations.md §5, "2D pressure equilibrium", from Yuasa & Mori 2023).
 pub mod defaults {
     /// Density inside the block, ρ_in = 4.
     pub const RHO_INSIDE: f64 = 4.0;

@@ -174,7 +174,7 @@ pub struct SedovParams {
 }
 
 impl Default for SedovParams {
-    /// The seed's 3D point explosion (DESIGN.md §6): γ = 5/3, D = 3, E = 1, ρ0 = 1, p_a = 0.
+    /// The seed's 3D point explosion (docs/equations.md §5): γ = 5/3, D = 3, E = 1, ρ0 = 1, p_a = 0.
     fn default() -> Self {
         Self { gamma: 5.0 / 3.0, dim: 3, energy: 1.0, rho0: 1.0, ambient_pressure: 0.0, planar: PlanarEnergy::TwoSided }
     }

@@ -1,4 +1,4 @@
-//! The seed's observations (DESIGN.md §6, the last column) as checks on a study's entries, so
+//! The seed's observations (docs/equations.md §5, the last column) as checks on a study's entries, so
 //! that a study says plainly where our runs agree with the seed and where they do not.
 //!
 //! Each claim is a comparison between schemes on one figure (lower is better), or a bound on

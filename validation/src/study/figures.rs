@@ -1,5 +1,5 @@
 //! The figure of merit of a run beside its L1 errors: what the seed's comparisons look at
-//! (DESIGN.md §6).
+//! (docs/equations.md §5).
 //!
 //! | problem | figure |
 //! |---|---|

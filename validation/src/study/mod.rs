@@ -6,7 +6,7 @@
 //!   Kelvin–Helmholtz, the mode amplitude of every output;
 //! - [`figures`]: the problem-specific figure of merit of a run (post-shock velocity ringing,
 //!   pressure deviation, shock-radius error, mode growth and particle noise);
-//! - [`claims`]: the seed's observations (DESIGN.md §6) as checks on a study's rows;
+//! - [`claims`]: the seed's observations (docs/equations.md §5) as checks on a study's rows;
 //! - [`precision`]: f32 against f64: the difference of two runs, and of every kernel and Riemann
 //!   solver evaluated in both precisions.
 //!

@@ -1,4 +1,4 @@
-//! The 2D Kelvin–Helmholtz instability: the seed's set-up (seed eqs. 37–38) and McNally, Lyra
+//! The 2D Kelvin–Helmholtz instability: the seed's set-up (Yuasa & Mori 2023 eqs. 37–38) and McNally, Lyra
 //! & Passy (2012)'s.
 
 use super::layout::Layout;
@@ -9,7 +9,7 @@ use core::f64::consts::PI;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum KelvinHelmholtzVariant {
     /// The seed's: a sharp density step ρ = 2 in 0.25 < y < 0.75 (1 outside), shear v_x = ±½
-    /// smoothed by R(y) (seed eqs. 37–38), six wavelengths of v_y at y = 0.25 and 0.75.
+    /// smoothed by R(y) (Yuasa & Mori 2023 eqs. 37–38), six wavelengths of v_y at y = 0.25 and 0.75.
     #[default]
     Seed,
     /// McNally et al. (2012): density and shear both smoothed over L = 0.025, one mode

@@ -1,4 +1,4 @@
-//! The seed's test problems (DESIGN.md §6): parameters with their defaults in one place, and
+//! The seed's test problems (docs/equations.md §5): parameters with their defaults in one place, and
 //! lattice initial conditions in 1D, 2D and 3D.
 //!
 //! `n` is the number of particles per unit length along x in the region at the problem's

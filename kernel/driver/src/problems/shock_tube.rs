@@ -1,4 +1,4 @@
-//! Shock tubes: any Riemann problem, the Sod and strong-shock defaults (seed eqs. 20–21).
+//! Shock tubes: any Riemann problem, the Sod and strong-shock defaults (Yuasa & Mori 2023 eqs. 20–21).
 
 use super::layout::Layout;
 use super::{LatticeKind, ProblemError, Region, fill};
@@ -24,13 +24,13 @@ pub struct ShockTube {
 }
 
 impl ShockTube {
-    /// Sod (1978): (1, 0, 1) | (0.125, 0, 0.1), γ = 1.4, t = 0.2 (seed eq. 20).
+    /// Sod (1978): (1, 0, 1) | (0.125, 0, 0.1), γ = 1.4, t = 0.2 (Yuasa & Mori 2023 eq. 20).
     pub fn sod() -> Self {
         Self { left: [1.0, 0.0, 1.0], right: [0.125, 0.0, 0.1], gamma: 1.4, x0: 0.0, t_end: 0.2 }
     }
 
     /// The seed's strong shock: (1, 0, 1000) | (1, 0, 0.1), pressure ratio 10⁴, γ = 1.4
-    /// (seed eq. 21). t = 0.012 keeps its shock (speed ≈ 23) within the validated half-tube.
+    /// (Yuasa & Mori 2023 eq. 21). t = 0.012 keeps its shock (speed ≈ 23) within the validated half-tube.
     pub fn strong_shock() -> Self {
         Self { left: [1.0, 0.0, 1000.0], right: [1.0, 0.0, 0.1], gamma: 1.4, x0: 0.0, t_end: 0.012 }
     }
