@@ -1,26 +1,15 @@
 //! Argument types shared by several subcommands, and the dispatch from run-time choices
 //! (precision, dimension) to monomorphised generic code.
 
-use clap::ValueEnum;
-use std::fmt;
+use gdisph_kernel::registry::UnknownName;
+use std::str::FromStr;
 
-/// The float type a command computes in.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum, Default)]
-pub enum Precision {
-    /// Single precision.
-    F32,
-    /// Double precision.
-    #[default]
-    F64,
-}
+pub use gdisph_kernel::Precision;
 
-impl fmt::Display for Precision {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            Precision::F32 => "f32",
-            Precision::F64 => "f64",
-        })
-    }
+/// A name from one of the kernel crate's registries (kernels, solvers, schemes, precisions):
+/// the error lists the valid names.
+pub fn named<K: FromStr<Err = UnknownName>>(s: &str) -> Result<K, String> {
+    s.parse().map_err(|e: UnknownName| e.to_string())
 }
 
 /// A finite float from the command line.

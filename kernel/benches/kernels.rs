@@ -65,8 +65,8 @@ fn kernels(c: &mut Criterion) {
     }
     // The run-time-selected kernel the reference driver uses, for the price of its dispatch.
     for kind in [KernelKind::CubicSpline, KernelKind::WendlandC2] {
-        KernelVisitor::<f64, 3>::visit(Bench { c, label: kind.name() }, AnyKernel(kind));
-        KernelVisitor::<f32, 3>::visit(Bench { c, label: kind.name() }, AnyKernel(kind));
+        KernelVisitor::<f64, 3>::visit(Bench { c, label: kind.name() }, AnyKernel::from(kind));
+        KernelVisitor::<f32, 3>::visit(Bench { c, label: kind.name() }, AnyKernel::from(kind));
     }
 }
 

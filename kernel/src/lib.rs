@@ -35,6 +35,8 @@
 #[cfg(feature = "std")]
 extern crate std;
 
+#[macro_use]
+pub mod registry;
 pub mod eos;
 pub mod kernels;
 mod real;
@@ -43,5 +45,5 @@ pub mod schemes;
 mod vector;
 
 pub use eos::IdealGas;
-pub use real::Real;
+pub use real::{Precision, Real};
 pub use vector::Vector;

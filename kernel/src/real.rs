@@ -29,6 +29,9 @@ pub trait Real:
     /// The type's name as the CLI and the snapshots spell it: `"f32"` or `"f64"`.
     const NAME: &'static str;
 
+    /// The type as a run-time [`Precision`].
+    const PRECISION: Precision;
+
     /// The literal `x` rounded to the nearest `Self` (exact for `f64`).
     fn lit(x: f64) -> Self;
 
@@ -44,6 +47,7 @@ pub trait Real:
 
 impl Real for f32 {
     const NAME: &'static str = "f32";
+    const PRECISION: Precision = Precision::F32;
 
     #[inline(always)]
     fn lit(x: f64) -> Self {
@@ -58,6 +62,7 @@ impl Real for f32 {
 
 impl Real for f64 {
     const NAME: &'static str = "f64";
+    const PRECISION: Precision = Precision::F64;
 
     #[inline(always)]
     fn lit(x: f64) -> Self {
@@ -67,6 +72,41 @@ impl Real for f64 {
     #[inline(always)]
     fn as_f64(self) -> f64 {
         self
+    }
+}
+
+crate::registry! {
+    /// The float type a computation runs in, chosen at run time (command lines, snapshots,
+    /// reports): the one precision type of every gdisph crate. [`Real::PRECISION`] maps a
+    /// type to its value.
+    ///
+    /// ```
+    /// use gdisph_kernel::{Precision, Real};
+    /// assert_eq!("f32".parse::<Precision>(), Ok(Precision::F32));
+    /// assert_eq!(f64::PRECISION.name(), "f64");
+    /// ```
+    pub enum Precision: "precision" {
+        /// `f32`, single precision throughout.
+        F32 = "f32",
+        /// `f64`, double precision throughout.
+        F64 = "f64",
+    }
+}
+
+impl Default for Precision {
+    /// Double precision.
+    fn default() -> Self {
+        Precision::F64
+    }
+}
+
+impl Precision {
+    /// Bytes per value.
+    pub const fn bytes(self) -> usize {
+        match self {
+            Precision::F32 => 4,
+            Precision::F64 => 8,
+        }
     }
 }
 

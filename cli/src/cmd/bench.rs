@@ -40,7 +40,7 @@ pub enum BenchTarget {
 #[derive(Debug, Args)]
 pub struct BenchRiemannArgs {
     /// The solver: exact, hll, hllc, pvrs, trrs, tsrs or anrs.
-    #[arg(long, value_parser = parse_solver)]
+    #[arg(long, value_parser = args::named::<SolverKind>)]
     pub solver: SolverKind,
     /// Number of problems in the seeded ensemble.
     #[arg(long, value_parser = crate::cmd::riemann::count, conflicts_with = "input")]
@@ -56,7 +56,7 @@ pub struct BenchRiemannArgs {
     #[arg(long, value_parser = args::finite)]
     pub gamma: Option<f64>,
     /// Float type to compute in.
-    #[arg(long, value_enum, default_value_t = args::Precision::F64)]
+    #[arg(long, value_parser = args::named::<args::Precision>, default_value_t = args::Precision::F64)]
     pub precision: args::Precision,
     /// Keep timing whole passes over the problems until at least this many seconds have
     /// passed (at least one pass).
@@ -65,10 +65,6 @@ pub struct BenchRiemannArgs {
     /// Print one JSON object instead of a table.
     #[arg(long)]
     pub json: bool,
-}
-
-fn parse_solver(s: &str) -> Result<SolverKind, String> {
-    s.parse().map_err(|e| format!("'{s}': {e}"))
 }
 
 /// The CSV header of `--input`.

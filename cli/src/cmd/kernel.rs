@@ -12,7 +12,7 @@ use std::io::Write;
 #[command(allow_negative_numbers = true)]
 pub struct KernelArgs {
     /// The kernel: cubic-spline, wendland-c2, wendland-c4, wendland-c6 or gaussian.
-    #[arg(long, value_parser = parse_kernel)]
+    #[arg(long, value_parser = args::named::<KernelKind>)]
     pub name: KernelKind,
     /// Spatial dimension (1, 2 or 3).
     #[arg(long, value_parser = args::dimension)]
@@ -25,15 +25,11 @@ pub struct KernelArgs {
     #[arg(long, value_parser = args::non_negative)]
     pub r: f64,
     /// Float type to compute in.
-    #[arg(long, value_enum, default_value_t = args::Precision::F64)]
+    #[arg(long, value_parser = args::named::<args::Precision>, default_value_t = args::Precision::F64)]
     pub precision: args::Precision,
     /// Print one JSON object instead of a table.
     #[arg(long)]
     pub json: bool,
-}
-
-fn parse_kernel(s: &str) -> Result<KernelKind, String> {
-    s.parse().map_err(|e| format!("'{s}': {e}"))
 }
 
 #[derive(Serialize)]

@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 #[command(allow_negative_numbers = true)]
 pub struct RiemannArgs {
     /// The solver: exact, hll, hllc, pvrs, trrs, tsrs or anrs.
-    #[arg(long, value_parser = parse_solver)]
+    #[arg(long, value_parser = args::named::<SolverKind>)]
     pub solver: SolverKind,
     /// Adiabatic index γ > 1.
     #[arg(long, value_parser = args::finite)]
@@ -26,7 +26,7 @@ pub struct RiemannArgs {
     #[arg(long, value_name = "RHO,U,P", value_parser = primitive_triple, allow_hyphen_values = true)]
     pub right: [f64; 3],
     /// Float type to compute in.
-    #[arg(long, value_enum, default_value_t = args::Precision::F64)]
+    #[arg(long, value_parser = args::named::<args::Precision>, default_value_t = args::Precision::F64)]
     pub precision: args::Precision,
     /// Print one JSON object instead of a table.
     #[arg(long)]
@@ -54,10 +54,6 @@ pub struct RiemannArgs {
     /// Write the CSV here (atomically: a temporary file in the same folder, then renamed).
     #[arg(long)]
     pub out: Option<PathBuf>,
-}
-
-fn parse_solver(s: &str) -> Result<SolverKind, String> {
-    s.parse().map_err(|e| format!("'{s}': {e}"))
 }
 
 /// A positive integer count.

@@ -5,11 +5,11 @@ use crate::{CliError, args};
 use clap::{Args, ValueEnum};
 use gdisph_driver::driver::{RunConfig, SmoothingLength};
 use gdisph_driver::problems::LatticeKind;
-use gdisph_driver::run::{Frame, Precision, Progress, RunSpec, Summary, run};
+use gdisph_driver::run::{Frame, Progress, RunSpec, Summary, run};
 use gdisph_kernel::kernels::KernelKind;
 use gdisph_kernel::riemann::SolverKind;
 use gdisph_kernel::schemes::{SchemeKind, SchemeOptions};
-use gdisph_snapshot::{FieldPrecision, WriteOptions};
+use gdisph_snapshot::WriteOptions;
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 
@@ -36,16 +36,16 @@ pub enum Lattice {
 #[derive(Clone, Debug, Args)]
 pub struct SchemeArgs {
     /// The scheme: ssph, ssph-ac, gdf, disph, gsph, gsph-case3-2, gdisph, gdisph-balsara.
-    #[arg(long, value_parser = parse_scheme)]
+    #[arg(long, value_parser = args::named::<SchemeKind>)]
     pub scheme: SchemeKind,
     /// β of the modified switch F' = 1 + β(F − 1) (Yuasa & Mori 2023 eq. 40), for gdisph-balsara.
     #[arg(long, value_parser = args::non_negative)]
     pub beta: Option<f64>,
     /// The kernel (default: gaussian for GSPH, cubic-spline otherwise).
-    #[arg(long, value_parser = parse_kernel)]
+    #[arg(long, value_parser = args::named::<KernelKind>)]
     pub kernel: Option<KernelKind>,
     /// The pair Riemann solver for GSPH and GDISPH.
-    #[arg(long, value_parser = parse_solver, default_value = "anrs")]
+    #[arg(long, value_parser = args::named::<SolverKind>, default_value = "anrs")]
     pub solver: SolverKind,
     /// Second-order (reconstructed, limited) Riemann states.
     #[arg(long)]
@@ -72,7 +72,7 @@ pub struct SchemeArgs {
     #[arg(long, value_parser = args::positive)]
     pub t_end: Option<f64>,
     /// The float type the whole run computes in.
-    #[arg(long, value_enum, default_value_t = args::Precision::F64)]
+    #[arg(long, value_parser = args::named::<args::Precision>, default_value_t = args::Precision::F64)]
     pub precision: args::Precision,
     /// The lattice of the initial conditions.
     #[arg(long, value_enum, default_value_t = Lattice::EqualMass)]
@@ -119,18 +119,6 @@ pub struct RunArgs {
     pub out: PathBuf,
 }
 
-fn parse_scheme(s: &str) -> Result<SchemeKind, String> {
-    s.parse().map_err(|e| format!("'{s}': {e}"))
-}
-
-fn parse_kernel(s: &str) -> Result<KernelKind, String> {
-    s.parse().map_err(|e| format!("'{s}': {e}"))
-}
-
-fn parse_solver(s: &str) -> Result<SolverKind, String> {
-    s.parse().map_err(|e| format!("'{s}': {e}"))
-}
-
 impl SchemeArgs {
     /// The arguments `gdisph bench run` uses: `scheme` and `kernel` by name, 3D, `n`, `t_end`,
     /// `threads`, defaults otherwise.
@@ -143,9 +131,9 @@ impl SchemeArgs {
         global_dt: bool,
     ) -> Result<Self, CliError> {
         Ok(Self {
-            scheme: parse_scheme(scheme).map_err(|e| CliError::input(format!("--scheme {e}")))?,
+            scheme: args::named::<SchemeKind>(scheme).map_err(|e| CliError::input(format!("--scheme {e}")))?,
             beta: None,
-            kernel: Some(parse_kernel(kernel).map_err(|e| CliError::input(format!("--kernel {e}")))?),
+            kernel: Some(args::named::<KernelKind>(kernel).map_err(|e| CliError::input(format!("--kernel {e}")))?),
             solver: SolverKind::Anrs,
             second_order: false,
             alpha_av: 1.0,
@@ -193,10 +181,7 @@ impl SchemeArgs {
             dim,
             n,
             t_end: self.t_end.unwrap_or(problem.t_end()),
-            precision: match self.precision {
-                args::Precision::F32 => Precision::F32,
-                args::Precision::F64 => Precision::F64,
-            },
+            precision: self.precision,
             snapshots,
             lattice: match self.lattice {
                 Lattice::EqualMass => LatticeKind::EqualMass,
@@ -231,13 +216,7 @@ pub fn write_frame(frame: &Frame, spec: &RunSpec, path: &Path, format: Format) -
     let snap = frame.to_snapshot(&spec.metadata(), spec.kernel);
     let result = match format {
         Format::Csv => snap.write_csv(path),
-        Format::Hdf5 => {
-            let precision = match spec.precision {
-                Precision::F32 => FieldPrecision::F32,
-                Precision::F64 => FieldPrecision::F64,
-            };
-            snap.write_hdf5(path, &WriteOptions { precision, ..WriteOptions::default() })
-        }
+        Format::Hdf5 => snap.write_hdf5(path, &WriteOptions { precision: spec.precision, ..WriteOptions::default() }),
     };
     result.map_err(|e| e.to_string())
 }

@@ -10,25 +10,7 @@ use gdisph_kernel::{IdealGas, Real};
 use gdisph_snapshot::{MetaValue, Metadata, Snapshot};
 use std::time::Instant;
 
-/// The float type a run computes in.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum Precision {
-    /// Single precision throughout.
-    F32,
-    /// Double precision throughout.
-    #[default]
-    F64,
-}
-
-impl Precision {
-    /// `"f32"` or `"f64"`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Precision::F32 => "f32",
-            Precision::F64 => "f64",
-        }
-    }
-}
+pub use gdisph_kernel::Precision;
 
 /// Everything that defines a run.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -289,7 +271,7 @@ fn run_generic<T: Real, const D: usize>(
     let ic = spec.problem.initial_conditions::<T, D>(spec.n, spec.lattice, spec.config.smoothing.eta)?;
     let gas = IdealGas::new(T::lit(ic.gamma)).map_err(|e| RunError::Invalid(e.to_string()))?;
     let scheme: AnyScheme<T> = spec.scheme.build(gas, &spec.options);
-    let kernel = AnyKernel(spec.kernel);
+    let kernel = AnyKernel::from(spec.kernel);
     let mut sim = Simulation::new(kernel, scheme, ic.domain, ic.particles, ic.ids, 0.0, spec.config)?;
     let start_totals = sim.totals();
     let e0 = start_totals.energy();

@@ -35,23 +35,17 @@ impl Backend {
     }
 }
 
-/// The float type of the particle fields other than `Coordinates` in an HDF5 file
-/// (`Velocities`, `Masses`, `Densities`, `InternalEnergies`, `Pressures`, `SmoothingLengths`).
-/// `Coordinates` are always f64, as SWIFT writes them; in memory everything is f64.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-pub enum FieldPrecision {
-    /// IEEE single precision, as SWIFT stores these fields. Values are rounded to nearest.
-    F32,
-    /// IEEE double precision: a write–read round trip is bit-for-bit.
-    #[default]
-    F64,
-}
+pub use gdisph_kernel::Precision;
 
 /// How an HDF5 snapshot is written.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct WriteOptions {
-    /// The float type of the non-coordinate fields.
-    pub precision: FieldPrecision,
+    /// The float type of the particle fields other than `Coordinates` (`Velocities`,
+    /// `Masses`, `Densities`, `InternalEnergies`, `Pressures`, `SmoothingLengths`):
+    /// [`Precision::F32`] as SWIFT stores them (rounded to nearest), [`Precision::F64`] for a
+    /// bit-for-bit round trip. `Coordinates` are always f64, as SWIFT writes them; in memory
+    /// everything is f64.
+    pub precision: Precision,
     /// `Some(level)` (0..=9) stores the particle datasets chunked and gzip-compressed with the
     /// shuffle filter, as SWIFT does with compression on; `None` (the default) stores them
     /// contiguous and uncompressed.

@@ -124,7 +124,7 @@ fn finite3(path: &Path, field: Field, values: &[[f64; 3]]) -> Result<()> {
 }
 
 /// Checks that every value written as f32 (all fields but the coordinates) fits in an f32, so
-/// that an [`FieldPrecision::F32`](super::FieldPrecision) write never stores an infinity.
+/// that an [`Precision::F32`](super::Precision) write never stores an infinity.
 pub(crate) fn fits_f32(snapshot: &Snapshot, path: &Path) -> Result<()> {
     let check = |field: Field, values: &mut dyn Iterator<Item = f64>, width: usize| match values
         .enumerate()

@@ -6,7 +6,7 @@ use std::path::Path;
 
 use super::assemble;
 use super::layout::{self, Hdf5Source};
-use super::{Backend, FieldPrecision, Result, Snapshot, SnapshotError, WriteOptions, atomic, checks, csv, hdf5_pure};
+use super::{Backend, Precision, Result, Snapshot, SnapshotError, WriteOptions, atomic, checks, csv, hdf5_pure};
 
 /// The label used in errors about [`Snapshot::from_bytes`] input.
 const BYTES: &str = "<bytes>";
@@ -199,7 +199,7 @@ impl Snapshot {
     /// [`Snapshot::validate`], and for an f32 write, that the values fit in an f32.
     fn checked_for_writing(&self, path: &Path, options: &WriteOptions) -> Result<()> {
         self.validate_at(path)?;
-        if options.precision == FieldPrecision::F32 {
+        if options.precision == Precision::F32 {
             checks::fits_f32(self, path)?;
         }
         Ok(())

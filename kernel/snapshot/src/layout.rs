@@ -2,7 +2,7 @@
 //! interface through which [`assemble`](super::assemble::assemble) reads a file. The backends
 //! only move bytes.
 
-use super::{Field, FieldPrecision, MetaValue, Snapshot, WriteOptions};
+use super::{Field, MetaValue, Precision, Snapshot, WriteOptions};
 
 /// Group names.
 pub(crate) const HEADER: &str = "Header";
@@ -118,8 +118,8 @@ pub(crate) fn plan(snapshot: &Snapshot, options: &WriteOptions) -> FilePlan {
         datasets: Vec::new(),
     };
     let float = |values: Vec<f64>| match options.precision {
-        FieldPrecision::F64 => Data::F64(values),
-        FieldPrecision::F32 => Data::F32(values.into_iter().map(|x| x as f32).collect()),
+        Precision::F64 => Data::F64(values),
+        Precision::F32 => Data::F32(values.into_iter().map(|x| x as f32).collect()),
     };
     let rows = |v: &[[f64; 3]]| v.iter().flatten().copied().collect::<Vec<f64>>();
     let vector = vec![n as u64, 3];

@@ -3,9 +3,9 @@
 //! Particle snapshots: one in-memory [`Snapshot`], read from and written to HDF5 (SWIFT/GADGET
 //! layout) and CSV.
 //!
-//! May depend on: hdf5-pure (or the system libhdf5 through hdf5-metno, feature `libhdf5`),
-//! flate2, thiserror. Never on the other gdisph crates: any SPH code can read and write
-//! these files with it.
+//! May depend on: `gdisph-kernel` (for [`Precision`] only, without its `std` feature), hdf5-pure
+//! (or the system libhdf5 through hdf5-metno, feature `libhdf5`), flate2, thiserror. Never on
+//! the driver, validation or the CLI: any SPH code can read and write these files with it.
 //!
 //! # The HDF5 layout (docs/equations.md §6)
 //!
@@ -14,7 +14,7 @@
 //! | object | content |
 //! |---|---|
 //! | `Header` attributes | `BoxSize` (3 × f64), `Time` (\[f64; 1\]), `Dimension` (\[i32; 1\]), `NumPart_ThisFile` (7 × i64), `NumPart_Total` and `NumPart_Total_HighWord` (7 × u32, GADGET's split of a 64-bit count), `MassTable` (7 × f64, zeros: masses are per particle), `NumFilesPerSnapshot` (\[i32; 1\] = 1) |
-//! | `PartType0` datasets | `Coordinates` (N × 3, always f64), `Velocities` (N × 3), `Masses`, `Densities`, `InternalEnergies`, `Pressures`, `SmoothingLengths` (N; these six in the [`FieldPrecision`] asked for), `ParticleIDs` (N × u64) |
+//! | `PartType0` datasets | `Coordinates` (N × 3, always f64), `Velocities` (N × 3), `Masses`, `Densities`, `InternalEnergies`, `Pressures`, `SmoothingLengths` (N; these six in the [`Precision`] asked for), `ParticleIDs` (N × u64) |
 //! | `HydroScheme` attribute | `Kernel gamma` (\[f64; 1\]), when [`Snapshot::kernel_gamma`] is known |
 //! | `Parameters` attributes | [`Snapshot::metadata`], one attribute per key: a string, an f64 or an i64 scalar. SWIFT keeps its run-time parameters in this group too (as strings), so reading a SWIFT file gives them as metadata. |
 //!
@@ -74,7 +74,7 @@ mod pure_filters;
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt;
 
-pub use backend::{Backend, FieldPrecision, WriteOptions};
+pub use backend::{Backend, Precision, WriteOptions};
 pub use error::{Result, SnapshotError};
 pub use io::Format;
 

@@ -3,13 +3,13 @@
 
 mod snapshot_support;
 
-use gdisph_snapshot::{Backend, Field, FieldPrecision, Snapshot, WriteOptions};
+use gdisph_snapshot::{Backend, Field, Precision, Snapshot, WriteOptions};
 use snapshot_support::{assert_identical, fixture, hdf5_file, ic_datasets, ic_header, sample, scratch};
 
 const OPTIONS: [WriteOptions; 3] = [
-    WriteOptions { precision: FieldPrecision::F64, deflate: None },
-    WriteOptions { precision: FieldPrecision::F32, deflate: None },
-    WriteOptions { precision: FieldPrecision::F64, deflate: Some(5) },
+    WriteOptions { precision: Precision::F64, deflate: None },
+    WriteOptions { precision: Precision::F32, deflate: None },
+    WriteOptions { precision: Precision::F64, deflate: Some(5) },
 ];
 
 #[test]
@@ -35,7 +35,7 @@ fn each_backend_reads_what_the_other_wrote() {
                 })
                 .collect();
             assert_identical(&written[0], &written[1]);
-            if options.precision == FieldPrecision::F64 {
+            if options.precision == Precision::F64 {
                 assert_identical(&s, &written[0]);
             }
         }

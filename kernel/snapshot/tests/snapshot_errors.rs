@@ -198,10 +198,10 @@ fn validate_names_the_dataset_and_the_index() {
 
 #[test]
 fn values_too_large_for_f32_fields_are_refused_before_writing() {
-    use gdisph_snapshot::{FieldPrecision, WriteOptions};
+    use gdisph_snapshot::{Precision, WriteOptions};
     let mut s = sample(1, 10);
     s.pressures.as_mut().unwrap()[6] = 1e39;
-    let f32_options = WriteOptions { precision: FieldPrecision::F32, deflate: None };
+    let f32_options = WriteOptions { precision: Precision::F32, deflate: None };
     let e = s.to_hdf5_bytes(&f32_options).unwrap_err();
     assert!(matches!(e, SnapshotError::Unsupported { .. }), "{e:?}");
     message_names(&e, &["PartType0/Pressures", "particle 6", "f64"]);

@@ -2,7 +2,7 @@
 
 mod snapshot_support;
 
-use gdisph_snapshot::{Field, FieldPrecision, Format, Snapshot, WriteOptions};
+use gdisph_snapshot::{Field, Format, Precision, Snapshot, WriteOptions};
 use snapshot_support::{assert_bits, assert_identical, f32_rounded, sample, scratch};
 
 #[test]
@@ -22,7 +22,7 @@ fn hdf5_f64_round_trip_is_bit_for_bit_in_every_dimension() {
 #[test]
 fn hdf5_f32_fields_read_back_as_the_f32_rounded_input() {
     let s = sample(2, 100);
-    let options = WriteOptions { precision: FieldPrecision::F32, deflate: None };
+    let options = WriteOptions { precision: Precision::F32, deflate: None };
     let back = Snapshot::from_bytes(&s.to_hdf5_bytes(&options).unwrap()).unwrap();
     // Coordinates stay f64, as in SWIFT.
     snapshot_support::assert_bits3("positions", &s.positions, &back.positions);
@@ -44,7 +44,7 @@ fn hdf5_f32_fields_read_back_as_the_f32_rounded_input() {
 fn hdf5_compressed_round_trip_spans_several_chunks() {
     // 70 000 rows: two chunks of 65 536 rows, the second partial.
     let s = sample(3, 70_000);
-    let options = WriteOptions { precision: FieldPrecision::F64, deflate: Some(4) };
+    let options = WriteOptions { precision: Precision::F64, deflate: Some(4) };
     let compressed = s.to_hdf5_bytes(&options).unwrap();
     let plain = s.to_hdf5_bytes(&WriteOptions::default()).unwrap();
     assert!(compressed.len() < plain.len(), "{} vs {}", compressed.len(), plain.len());
@@ -66,7 +66,7 @@ fn absent_densities_and_missing_pressures_stay_absent() {
 #[test]
 fn empty_snapshots_round_trip() {
     let s = Snapshot::new(3, 1.5, [1.0; 3]);
-    for options in [WriteOptions::default(), WriteOptions { precision: FieldPrecision::F32, deflate: Some(6) }] {
+    for options in [WriteOptions::default(), WriteOptions { precision: Precision::F32, deflate: Some(6) }] {
         let back = Snapshot::from_bytes(&s.to_hdf5_bytes(&options).unwrap()).unwrap();
         assert!(back.is_empty());
         assert_eq!(back.time, 1.5);

@@ -49,19 +49,16 @@
 
 pub mod table;
 
-mod any;
 mod cubic_spline;
 mod gaussian;
 mod wendland;
 
-pub use any::AnyKernel;
 pub use cubic_spline::CubicSpline;
 pub use gaussian::{GAUSSIAN_TRUNCATION, Gaussian};
 pub use wendland::{WendlandC2, WendlandC4, WendlandC6};
 
 use crate::{Real, Vector};
 use core::fmt;
-use core::str::FromStr;
 
 /// W, ∂W/∂r and ∂W/∂h at one (r, h).
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
@@ -154,22 +151,36 @@ pub trait Kernel<T: Real, const D: usize>: Copy + Default + Send + Sync + fmt::D
     }
 }
 
-/// The kernels by name, for run-time selection (command lines, snapshots, the C interface).
-///
-/// Hot loops should not match on this: they take a concrete `K: Kernel<T, D>`; use
-/// [`KernelKind::visit`] to turn the run-time choice into a monomorphised call once.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum KernelKind {
-    /// [`CubicSpline`].
-    CubicSpline,
-    /// [`WendlandC2`].
-    WendlandC2,
-    /// [`WendlandC4`].
-    WendlandC4,
-    /// [`WendlandC6`].
-    WendlandC6,
-    /// [`Gaussian`].
-    Gaussian,
+crate::registry! {
+    /// The kernels by name, for run-time selection (command lines, snapshots, the C interface).
+    ///
+    /// Hot loops should not match on this: they take a concrete `K: Kernel<T, D>`; use
+    /// [`KernelKind::visit`] to turn the run-time choice into a monomorphised call once, or
+    /// [`AnyKernel`] where one non-generic type is wanted.
+    pub enum KernelKind: "kernel" {
+        /// [`CubicSpline`].
+        CubicSpline = "cubic-spline" => CubicSpline,
+        /// [`WendlandC2`].
+        WendlandC2 = "wendland-c2" => WendlandC2,
+        /// [`WendlandC4`].
+        WendlandC4 = "wendland-c4" => WendlandC4,
+        /// [`WendlandC6`].
+        WendlandC6 = "wendland-c6" => WendlandC6,
+        /// [`Gaussian`].
+        Gaussian = "gaussian" => Gaussian,
+    }
+    /// A kernel chosen at run time: every method matches on the variant and calls the
+    /// concrete kernel, inlined. The match is on a loop-invariant value, so in a neighbour
+    /// loop the branch is perfectly predicted; the price against a concrete kernel type is
+    /// measured by the `kernels` benchmark (`any/<name>` entries). Prefer a concrete type
+    /// where the kernel is known at compile time.
+    ///
+    /// ```
+    /// use gdisph_kernel::kernels::{AnyKernel, Kernel, KernelKind, WendlandC4};
+    /// let any = AnyKernel::from(KernelKind::WendlandC4);
+    /// assert_eq!(Kernel::<f64, 2>::w(&any, 0.3, 0.5), Kernel::<f64, 2>::w(&WendlandC4, 0.3, 0.5));
+    /// ```
+    any AnyKernel<> dispatch dispatch_kernel with $;
 }
 
 /// A generic computation to run with a kernel chosen at run time (see [`KernelKind::visit`]).
@@ -181,26 +192,6 @@ pub trait KernelVisitor<T: Real, const D: usize> {
 }
 
 impl KernelKind {
-    /// Every kernel, in the order the CLI lists them.
-    pub const ALL: [KernelKind; 5] = [
-        KernelKind::CubicSpline,
-        KernelKind::WendlandC2,
-        KernelKind::WendlandC4,
-        KernelKind::WendlandC6,
-        KernelKind::Gaussian,
-    ];
-
-    /// The kernel's CLI name.
-    pub fn name(self) -> &'static str {
-        match self {
-            KernelKind::CubicSpline => "cubic-spline",
-            KernelKind::WendlandC2 => "wendland-c2",
-            KernelKind::WendlandC4 => "wendland-c4",
-            KernelKind::WendlandC6 => "wendland-c6",
-            KernelKind::Gaussian => "gaussian",
-        }
-    }
-
     /// Run `visitor` with the concrete kernel type this value names.
     ///
     /// ```
@@ -214,13 +205,7 @@ impl KernelKind {
     /// assert_eq!(KernelKind::Gaussian.visit(Support(1.0)), 3.0);
     /// ```
     pub fn visit<T: Real, const D: usize, V: KernelVisitor<T, D>>(self, visitor: V) -> V::Output {
-        match self {
-            KernelKind::CubicSpline => visitor.visit(CubicSpline),
-            KernelKind::WendlandC2 => visitor.visit(WendlandC2),
-            KernelKind::WendlandC4 => visitor.visit(WendlandC4),
-            KernelKind::WendlandC6 => visitor.visit(WendlandC6),
-            KernelKind::Gaussian => visitor.visit(Gaussian),
-        }
+        dispatch_kernel!(AnyKernel::from(self), |k| visitor.visit(k))
     }
 
     /// W, ∂W/∂r and ∂W/∂h of this kernel at (r, h) (a convenience for inspection tools; loops
@@ -249,26 +234,45 @@ impl KernelKind {
     }
 }
 
-impl fmt::Display for KernelKind {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
+impl From<KernelKind> for AnyKernel {
+    fn from(kind: KernelKind) -> Self {
+        match kind {
+            KernelKind::CubicSpline => AnyKernel::CubicSpline(CubicSpline),
+            KernelKind::WendlandC2 => AnyKernel::WendlandC2(WendlandC2),
+            KernelKind::WendlandC4 => AnyKernel::WendlandC4(WendlandC4),
+            KernelKind::WendlandC6 => AnyKernel::WendlandC6(WendlandC6),
+            KernelKind::Gaussian => AnyKernel::Gaussian(Gaussian),
+        }
     }
 }
 
-/// A kernel name that is not one of [`KernelKind::ALL`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct UnknownKernel;
-
-impl fmt::Display for UnknownKernel {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str("unknown kernel (expected cubic-spline, wendland-c2, wendland-c4, wendland-c6 or gaussian)")
+impl Default for AnyKernel {
+    fn default() -> Self {
+        AnyKernel::CubicSpline(CubicSpline)
     }
 }
 
-impl FromStr for KernelKind {
-    type Err = UnknownKernel;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        KernelKind::ALL.into_iter().find(|k| k.name() == s).ok_or(UnknownKernel)
+impl<T: Real, const D: usize> Kernel<T, D> for AnyKernel {
+    const NAME: &'static str = "any";
+
+    #[inline(always)]
+    fn support_factor(&self) -> T {
+        dispatch_kernel!(self, |k| Kernel::<T, D>::support_factor(k))
+    }
+
+    #[inline(always)]
+    fn sigma(&self) -> T {
+        dispatch_kernel!(self, |k| Kernel::<T, D>::sigma(k))
+    }
+
+    #[inline(always)]
+    fn shape(&self, q: T) -> (T, T) {
+        dispatch_kernel!(self, |k| Kernel::<T, D>::shape(k, q))
+    }
+
+    #[inline(always)]
+    fn w_dw_dr(&self, r: T, h: T) -> (T, T) {
+        dispatch_kernel!(self, |k| Kernel::<T, D>::w_dw_dr(k, r, h))
     }
 }
 

@@ -174,7 +174,7 @@ impl<const D: usize> KernelVisitor<f64, D> for SinglePrecisionAgrees {
     type Output = ();
     fn visit<K: Kernel<f64, D>>(self, k64: K) {
         let eps = f32::EPSILON as f64;
-        let kind = KernelKind::from_str(K::NAME).unwrap();
+        let kind = K::NAME.parse::<KernelKind>().unwrap();
         for h in [0.01, 1.0, 50.0] {
             let support = k64.support_radius(h);
             let w0 = k64.self_contribution(h);
@@ -218,6 +218,20 @@ fn names_round_trip() {
         assert_eq!(kind.name().parse::<KernelKind>(), Ok(kind));
         assert_eq!(kind.support_factor::<f64>(), if kind == KernelKind::Gaussian { 3.0 } else { 2.0 });
     }
-    assert_eq!("quintic".parse::<KernelKind>(), Err(UnknownKernel));
+    let e = "quintic".parse::<KernelKind>().unwrap_err();
+    assert_eq!((e.what, e.expected, e.given()), ("kernel", KernelKind::NAMES, "quintic"));
     assert_eq!(<WendlandC4 as Kernel<f32, 2>>::NAME, "wendland-c4");
+}
+
+#[test]
+fn any_kernel_is_bitwise_the_concrete_kernel() {
+    for kind in KernelKind::ALL {
+        let any = AnyKernel::from(kind);
+        assert_eq!(any.kind(), kind);
+        for j in 0..50 {
+            let r = j as f64 * 0.07;
+            assert_eq!(kind.evaluate::<f64, 3>(r, 1.1), Kernel::<f64, 3>::evaluate(&any, r, 1.1));
+            assert_eq!(kind.evaluate::<f32, 1>(r as f32, 0.7), Kernel::<f32, 1>::evaluate(&any, r as f32, 0.7));
+        }
+    }
 }

@@ -75,7 +75,7 @@ pub use exact::Exact;
 pub use flux::Conserved;
 pub use hll::{Hll, SpeedEstimate};
 pub use hllc::Hllc;
-pub use kind::{AnySolver, SolverKind, SolverVisitor, UnknownSolver};
+pub use kind::{AnySolver, SolverKind, SolverVisitor};
 pub use pvrs::Pvrs;
 pub use sample::sample;
 pub use trrs::Trrs;

@@ -8,66 +8,38 @@ use super::{
 use crate::kernels::Kernel;
 use crate::riemann::{AnySolver, SolverKind};
 use crate::{IdealGas, Real};
-use core::fmt;
-use core::str::FromStr;
 
-/// The schemes by CLI name.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum SchemeKind {
-    /// `ssph`: [`Ssph`].
-    Ssph,
-    /// `ssph-ac`: [`SsphAc`].
-    SsphAc,
-    /// `gdf`: [`Gdf`].
-    Gdf,
-    /// `disph`: [`Disph`].
-    Disph,
-    /// `gsph`: [`Gsph`], Case 3.
-    Gsph,
-    /// `gsph-case3-2`: [`Gsph`], Case 3-2.
-    GsphCase32,
-    /// `gdisph`: [`Gdisph`] without switch.
-    Gdisph,
-    /// `gdisph-balsara`: [`Gdisph`] with the Balsara switch (or the β switch when
-    /// [`SchemeOptions::beta`] is set).
-    GdisphBalsara,
+crate::registry! {
+    /// The schemes by name, for run-time selection (command lines, snapshots, drivers, the C
+    /// interface). [`SchemeKind::build`] makes the scheme from its options.
+    pub enum SchemeKind: "scheme" {
+        /// [`Ssph`].
+        Ssph = "ssph" => Ssph<T>,
+        /// [`SsphAc`].
+        SsphAc = "ssph-ac" => SsphAc<T>,
+        /// [`Gdf`].
+        Gdf = "gdf" => Gdf<T>,
+        /// [`Disph`].
+        Disph = "disph" => Disph<T>,
+        /// [`Gsph`], Case 3 (Cha & Whitworth 2003).
+        Gsph = "gsph" => Gsph<T, AnySolver<T>>,
+        /// [`Gsph`], Case 3-2 (Yuasa & Mori 2023 eqs. 35–36).
+        GsphCase32 = "gsph-case3-2" => Gsph<T, AnySolver<T>>,
+        /// [`Gdisph`] without switch.
+        Gdisph = "gdisph" => Gdisph<T, AnySolver<T>>,
+        /// [`Gdisph`] with the Balsara switch, or the β switch when [`SchemeOptions::beta`] is set.
+        GdisphBalsara = "gdisph-balsara" => Gdisph<T, AnySolver<T>>,
+    }
+    /// Any scheme as one type (see [`SchemeKind::build`]). Every method dispatches with a
+    /// `match` on a value that does not change within a loop, so the branch is perfectly
+    /// predicted.
+    any AnyScheme<T: Real> dispatch dispatch_scheme with $;
 }
 
 impl SchemeKind {
-    /// Every scheme, in the order the CLI lists them.
-    pub const ALL: [SchemeKind; 8] = [
-        SchemeKind::Ssph,
-        SchemeKind::SsphAc,
-        SchemeKind::Gdf,
-        SchemeKind::Disph,
-        SchemeKind::Gsph,
-        SchemeKind::GsphCase32,
-        SchemeKind::Gdisph,
-        SchemeKind::GdisphBalsara,
-    ];
-
-    /// The CLI name.
-    pub fn name(self) -> &'static str {
-        match self {
-            SchemeKind::Ssph => "ssph",
-            SchemeKind::SsphAc => "ssph-ac",
-            SchemeKind::Gdf => "gdf",
-            SchemeKind::Disph => "disph",
-            SchemeKind::Gsph => "gsph",
-            SchemeKind::GsphCase32 => "gsph-case3-2",
-            SchemeKind::Gdisph => "gdisph",
-            SchemeKind::GdisphBalsara => "gdisph-balsara",
-        }
-    }
-
     /// Whether the scheme solves a Riemann problem per pair.
     pub fn uses_riemann_solver(self) -> bool {
         matches!(self, SchemeKind::Gsph | SchemeKind::GsphCase32 | SchemeKind::Gdisph | SchemeKind::GdisphBalsara)
-    }
-
-    /// Whether the scheme has an artificial viscosity.
-    pub fn uses_viscosity(self) -> bool {
-        matches!(self, SchemeKind::Ssph | SchemeKind::SsphAc | SchemeKind::Gdf | SchemeKind::Disph)
     }
 
     /// The scheme with `options` for `gas`.
@@ -85,46 +57,20 @@ impl SchemeKind {
             SchemeKind::SsphAc => AnyScheme::SsphAc(SsphAc { gas, viscosity, alpha_u: T::lit(options.alpha_u) }),
             SchemeKind::Gdf => AnyScheme::Gdf(Gdf { gas, viscosity }),
             SchemeKind::Disph => AnyScheme::Disph(Disph { gas, viscosity }),
-            SchemeKind::Gsph | SchemeKind::GsphCase32 => AnyScheme::Gsph(Gsph {
-                gas,
-                solver,
-                energy: if self == SchemeKind::Gsph { GsphEnergy::Case3 } else { GsphEnergy::Case3_2 },
-                reconstruction,
-            }),
+            SchemeKind::Gsph => AnyScheme::Gsph(Gsph { gas, solver, energy: GsphEnergy::Case3, reconstruction }),
+            SchemeKind::GsphCase32 => {
+                AnyScheme::GsphCase32(Gsph { gas, solver, energy: GsphEnergy::Case3_2, reconstruction })
+            }
             SchemeKind::Gdisph | SchemeKind::GdisphBalsara => {
                 let switch = match (self, options.beta) {
                     (SchemeKind::Gdisph, _) => PressureSwitch::Off,
                     (_, Some(beta)) => PressureSwitch::Modified(T::lit(beta)),
                     (_, None) => PressureSwitch::Balsara,
                 };
-                AnyScheme::Gdisph(Gdisph { gas, solver, switch, reconstruction })
+                let gdisph = Gdisph { gas, solver, switch, reconstruction };
+                if self == SchemeKind::Gdisph { AnyScheme::Gdisph(gdisph) } else { AnyScheme::GdisphBalsara(gdisph) }
             }
         }
-    }
-}
-
-impl fmt::Display for SchemeKind {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-/// A scheme name that is not one of [`SchemeKind::ALL`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct UnknownScheme;
-
-impl fmt::Display for UnknownScheme {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str("unknown scheme (expected ssph, ssph-ac, gdf, disph, gsph, gsph-case3-2, gdisph or gdisph-balsara)")
-    }
-}
-
-impl core::error::Error for UnknownScheme {}
-
-impl FromStr for SchemeKind {
-    type Err = UnknownScheme;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        SchemeKind::ALL.into_iter().find(|k| k.name() == s).ok_or(UnknownScheme)
     }
 }
 
@@ -162,74 +108,23 @@ impl Default for SchemeOptions {
     }
 }
 
-/// Any scheme as one type (see [`SchemeKind::build`]). Every method dispatches with a `match`
-/// on a value that does not change within a loop, so the branch is perfectly predicted.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum AnyScheme<T: Real> {
-    /// Standard SPH.
-    Ssph(Ssph<T>),
-    /// SSPH with artificial conductivity.
-    SsphAc(SsphAc<T>),
-    /// Geometric density-average force.
-    Gdf(Gdf<T>),
-    /// Density-independent SPH.
-    Disph(Disph<T>),
-    /// Godunov SPH.
-    Gsph(Gsph<T, AnySolver<T>>),
-    /// Godunov DISPH.
-    Gdisph(Gdisph<T, AnySolver<T>>),
-}
-
-macro_rules! dispatch {
-    ($self:expr, |$s:ident| $body:expr) => {
-        match $self {
-            AnyScheme::Ssph($s) => $body,
-            AnyScheme::SsphAc($s) => $body,
-            AnyScheme::Gdf($s) => $body,
-            AnyScheme::Disph($s) => $body,
-            AnyScheme::Gsph($s) => $body,
-            AnyScheme::Gdisph($s) => $body,
-        }
-    };
-}
-
-impl<T: Real> AnyScheme<T> {
-    /// The name of the scheme held (`"gdisph"`, `"gsph"`, …).
-    pub fn name(&self) -> &'static str {
-        match self {
-            AnyScheme::Ssph(_) => "ssph",
-            AnyScheme::SsphAc(_) => "ssph-ac",
-            AnyScheme::Gdf(_) => "gdf",
-            AnyScheme::Disph(_) => "disph",
-            AnyScheme::Gsph(g) => match g.energy {
-                GsphEnergy::Case3 => "gsph",
-                GsphEnergy::Case3_2 => "gsph-case3-2",
-            },
-            AnyScheme::Gdisph(g) => match g.switch {
-                PressureSwitch::Off => "gdisph",
-                _ => "gdisph-balsara",
-            },
-        }
-    }
-}
-
 impl<T: Real, const D: usize> Scheme<T, D> for AnyScheme<T> {
     const NAME: &'static str = "any";
 
     fn gas(&self) -> &IdealGas<T> {
-        dispatch!(self, |s| Scheme::<T, D>::gas(s))
+        dispatch_scheme!(self, |s| Scheme::<T, D>::gas(s))
     }
 
     fn weight(&self) -> Weight {
-        dispatch!(self, |s| Scheme::<T, D>::weight(s))
+        dispatch_scheme!(self, |s| Scheme::<T, D>::weight(s))
     }
 
     fn needs_gradients(&self) -> bool {
-        dispatch!(self, |s| Scheme::<T, D>::needs_gradients(s))
+        dispatch_scheme!(self, |s| Scheme::<T, D>::needs_gradients(s))
     }
 
     fn finish_density(&self, p: &Particle<T, D>, sum: &DensitySum<T>) -> Result<Derived<T>, SchemeError> {
-        dispatch!(self, |s| Scheme::<T, D>::finish_density(s, p, sum))
+        dispatch_scheme!(self, |s| Scheme::<T, D>::finish_density(s, p, sum))
     }
 
     #[inline(always)]
@@ -240,7 +135,7 @@ impl<T: Real, const D: usize> Scheme<T, D> for AnyScheme<T> {
         j: &Side<'_, T, D>,
         pair: &Pair<T, D>,
     ) -> Result<Force<T, D>, SchemeError> {
-        dispatch!(self, |s| s.force(kernel, i, j, pair))
+        dispatch_scheme!(self, |s| s.force(kernel, i, j, pair))
     }
 }
 
@@ -255,10 +150,11 @@ mod tests {
             assert_eq!(kind.name().parse::<SchemeKind>(), Ok(kind));
             assert_eq!(kind.build(gas, &SchemeOptions::default()).name(), kind.name());
         }
-        assert_eq!("sph".parse::<SchemeKind>(), Err(UnknownScheme));
+        let e = "sph".parse::<SchemeKind>().unwrap_err();
+        assert_eq!((e.what, e.expected, e.given()), ("scheme", SchemeKind::NAMES, "sph"));
         let options = SchemeOptions { beta: Some(0.5), alpha_av: 0.5, ..SchemeOptions::default() };
         match SchemeKind::GdisphBalsara.build(gas, &options) {
-            AnyScheme::Gdisph(g) => assert_eq!(g.switch, PressureSwitch::Modified(0.5)),
+            AnyScheme::GdisphBalsara(g) => assert_eq!(g.switch, PressureSwitch::Modified(0.5)),
             other => panic!("{other:?}"),
         }
         match SchemeKind::Disph.build(gas, &options) {

@@ -53,7 +53,7 @@ pub mod volume_element;
 #[cfg(test)]
 mod tests;
 
-pub use any::{AnyScheme, SchemeKind, SchemeOptions, UnknownScheme};
+pub use any::{AnyScheme, SchemeKind, SchemeOptions};
 pub use disph::Disph;
 pub use gdf::Gdf;
 pub use gdisph::{Gdisph, PressureSwitch};

@@ -183,7 +183,7 @@ fn mode_growth(outcome: &Outcome, kh: &KelvinHelmholtz) -> Result<ModeGrowth, St
 /// ⟨v⟩_i = Σ_{j≠i} V_j v_j W(r_ij, h_i) / Σ_{j≠i} V_j W(r_ij, h_i), V_j = m_j/ρ_j (the Shepard-
 /// normalised SPH average; leaving i out makes it a prediction of v_i from its neighbours).
 pub fn velocity_noise(snapshot: &Snapshot, kernel: KernelKind) -> f64 {
-    let kernel = AnyKernel(kernel);
+    let kernel = AnyKernel::from(kernel);
     let pos: Vec<Vector<f64, 2>> = snapshot.positions.iter().map(|x| Vector::new([x[0], x[1]])).collect();
     let lo = Vector::new([crate::checker::box_lo(snapshot, 0), crate::checker::box_lo(snapshot, 1)]);
     let domain = Domain::periodic(lo, Vector::new([snapshot.box_size[0], snapshot.box_size[1]]));

@@ -123,7 +123,7 @@ pub fn kernel_precision(samples: usize) -> Vec<KernelPrecision> {
 }
 
 fn kernel_dim<const D: usize>(kind: KernelKind, samples: usize) -> KernelPrecision {
-    let k = AnyKernel(kind);
+    let k = AnyKernel::from(kind);
     let support = Kernel::<f64, D>::support_radius(&k, 1.0);
     let unit = 1.0 / (D as f64).sqrt();
     let mut values: Vec<[(f64, f64); 3]> = Vec::with_capacity(samples + 1);

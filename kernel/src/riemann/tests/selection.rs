@@ -41,7 +41,7 @@ fn names_parse_and_any_solver_matches_the_concrete_one() {
             kind.visit(Check { gas: &gas, l, r, kind });
         }
     }
-    assert_eq!("roe".parse::<SolverKind>(), Err(UnknownSolver));
+    assert_eq!("roe".parse::<SolverKind>().unwrap_err().expected, SolverKind::NAMES);
     assert_eq!(<AnySolver<f64> as RiemannSolver<f64>>::NAME, "any");
     assert_eq!(AnySolver::<f32>::default().kind(), SolverKind::Exact);
     let names: std::collections::BTreeSet<_> = SolverKind::ALL.iter().map(|k| k.name()).collect();
