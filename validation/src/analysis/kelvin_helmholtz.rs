@@ -20,7 +20,8 @@
 use super::fit::{FitError, linear_least_squares, logarithms};
 use std::f64::consts::PI;
 
-/// The seed's perturbation wavelength: 6 wavelengths in the unit box, λ = 1/6 (docs/equations.md §5).
+/// Yuasa & Mori (2023)'s perturbation wavelength: 6 wavelengths in the unit box, λ = 1/6
+/// (docs/equations.md §5).
 pub const SEED_WAVELENGTH: f64 = 1.0 / 6.0;
 
 /// McNally, Lyra & Passy 2012's wavelength, λ = 0.5 (their §2, v_y ∝ sin(4πx)).
@@ -134,7 +135,7 @@ impl ModeAmplitude {
         Self { wavelength: MCNALLY_WAVELENGTH, lower: INTERFACES.0, upper: INTERFACES.1, decay: 4.0 * PI }
     }
 
-    /// The seed's set-up: λ = 1/6 (κ = 12π), interfaces 0.25 and 0.75.
+    /// Yuasa & Mori (2023)'s set-up: λ = 1/6 (κ = 12π), interfaces 0.25 and 0.75.
     pub fn seed() -> Self {
         Self { wavelength: SEED_WAVELENGTH, lower: INTERFACES.0, upper: INTERFACES.1, decay: 12.0 * PI }
     }
@@ -279,10 +280,10 @@ pub fn growth_rate(times: &[f64], amplitudes: &[f64], window: (f64, f64)) -> Res
     })
 }
 
-/// τ_KH = λ (ρ_h + ρ_l) / (√(ρ_h ρ_l) |v_h − v_l|) (docs/equations.md §5; ≈ 0.35 for the seed's
-/// λ = 1/6, ρ = 2 and 1, v = ±0.5). The linear growth rate of a sharp interface is 2π/τ_KH
-/// = k |Δv| √(ρ_h ρ_l)/(ρ_h + ρ_l). Returns `None` unless the densities are positive, the
-/// velocities differ and everything is finite.
+/// τ_KH = λ (ρ_h + ρ_l) / (√(ρ_h ρ_l) |v_h − v_l|) (Yuasa & Mori 2023 eq. 41; docs/equations.md §5;
+/// ≈ 0.35 for their λ = 1/6, ρ = 2 and 1, v = ±0.5). The linear growth rate of a sharp
+/// interface is 2π/τ_KH = k |Δv| √(ρ_h ρ_l)/(ρ_h + ρ_l). Returns `None` unless the densities
+/// are positive, the velocities differ and everything is finite.
 pub fn kh_timescale(wavelength: f64, rho_h: f64, rho_l: f64, v_h: f64, v_l: f64) -> Option<f64> {
     let dv = (v_h - v_l).abs();
     let ok = [wavelength, rho_h, rho_l, v_h, v_l].iter().all(|x| x.is_finite())

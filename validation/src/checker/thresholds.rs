@@ -152,8 +152,9 @@ pub const SEDOV: DefaultThresholds =
 ///
 /// Measured at t = 1 (the default t = 8 takes about an hour on two cores), normalised L1
 /// (ρ, |v|/c_max, p, u): GDISPH 7.0e-3, 9.4e-4, 6.8e-3, 3.5e-3; SSPH 4.8e-2, 5.7e-3, 3.6e-2,
-/// 4.7e-2 (its surface-tension error at the square's edges, the seed's observation). Fractions
-/// about 3 × GDISPH's, for the longer default run: SSPH fails, as it should.
+/// 4.7e-2 (its surface-tension error at the square's edges, Yuasa & Mori (2023)'s
+/// observation). Fractions about 3 × GDISPH's, for the longer default run: SSPH fails, as it
+/// should.
 pub const PRESSURE_EQUILIBRIUM: DefaultThresholds =
     DefaultThresholds { problem: "pressure-equilibrium", fractions: Thresholds::all(0.02, 0.003, 0.02, 0.012) };
 

@@ -2,11 +2,11 @@
 //!
 //! A periodic box [0, L)^D holds a dense block lower < x_k < upper (every k) of density ρ_in in a
 //! lighter medium ρ_out, at one pressure P0 everywhere and at rest. It is an exact steady state
-//! of the Euler equations: ρ(x, t) = ρ(x, 0), v = 0, p = P0, u = P0 / ((γ − 1) ρ). The seed's
-//! 2D set-up is ρ_in = 4, ρ_out = 1, P0 = 2.5, γ = 5/3, block 0.25 < x, y < 0.75, L = 1
+//! of the Euler equations: ρ(x, t) = ρ(x, 0), v = 0, p = P0, u = P0 / ((γ − 1) ρ). Yuasa & Mori
+//! (2023)'s 2D set-up is ρ_in = 4, ρ_out = 1, P0 = 2.5, γ = 5/3, block 0.25 < x, y < 0.75, L = 1
 //! ([`PressureEquilibrium::default`]).
 
-/// The seed's values (docs/equations.md §5, "2D pressure equilibrium", from Yuasa & Mori 2023).
+/// Yuasa & Mori (2023)'s values (docs/equations.md §5, "2D pressure equilibrium").
 pub mod defaults {
     /// Density inside the block, ρ_in = 4.
     pub const RHO_INSIDE: f64 = 4.0;
@@ -65,7 +65,7 @@ pub struct EquilibriumState {
 }
 
 /// The pressure-equilibrium problem. Build it with [`PressureEquilibrium::new`] (validated) or
-/// start from [`PressureEquilibrium::default`] (the seed's values).
+/// start from [`PressureEquilibrium::default`] (Yuasa & Mori (2023)'s values).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PressureEquilibrium {
     rho_inside: f64,
@@ -192,7 +192,7 @@ mod tests {
         assert_eq!(eq.state([1.5, -0.5]).rho, 4.0);
         assert_eq!(eq.state([f64::NAN, 0.5]).rho, 1.0);
         assert_eq!(eq.velocity([0.5, 0.5]), [0.0, 0.0]);
-        // The seed's "c_s ≈ 1.02 in the dense square".
+        // Yuasa & Mori (2023): c_s = 1.02 in the dense square.
         let (c_in, c_out) = eq.sound_speeds();
         assert!((c_in - 1.0206).abs() < 1e-4 && (c_out - 2.0412).abs() < 1e-4);
         // Pressure is the same on both sides: p = (γ−1) ρ u.

@@ -91,7 +91,7 @@ pub mod reference {
 
     /// The spherical γ = 5/3 shock-radius coefficient ξ0 = α^{−1/5} = 1.15167 usually quoted in
     /// the astrophysical literature (e.g. Ostriker & McKee 1988, Rev. Mod. Phys. 60, 1), i.e.
-    /// α = ξ0^{−5} = 0.49361; issue #6 quotes α ≈ 0.4936.
+    /// α = ξ0^{−5} = 0.49361 (docs/equations.md §5.3: α ≈ 0.4936).
     pub const XI0_SPHERICAL_GAMMA_5_3: f64 = 1.15167;
 }
 
@@ -174,7 +174,8 @@ pub struct SedovParams {
 }
 
 impl Default for SedovParams {
-    /// The seed's 3D point explosion (docs/equations.md §5): γ = 5/3, D = 3, E = 1, ρ0 = 1, p_a = 0.
+    /// Yuasa & Mori (2023)'s 3D point explosion (docs/equations.md §5): γ = 5/3, D = 3, E = 1, ρ0 = 1,
+    /// p_a = 0.
     fn default() -> Self {
         Self { gamma: 5.0 / 3.0, dim: 3, energy: 1.0, rho0: 1.0, ambient_pressure: 0.0, planar: PlanarEnergy::TwoSided }
     }

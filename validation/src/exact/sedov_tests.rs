@@ -50,7 +50,7 @@ fn planar_conventions_differ_by_exactly_two() {
     }
     // Convention is irrelevant in 2D and 3D.
     assert_eq!(alpha_with(1.4, 3, PlanarEnergy::OneSided).unwrap(), alpha(1.4, 3).unwrap());
-    // Two-sided planar γ = 1.4 is ≈ 1.0775 (issue #6 quotes ≈ 1.075).
+    // Two-sided planar γ = 1.4 is ≈ 1.0775 (docs/equations.md §5.3).
     assert!((alpha(1.4, 1).unwrap() - 1.0775).abs() < 1e-4);
 }
 

@@ -1,5 +1,5 @@
-//! The seed's observations (docs/equations.md §5, the last column) as checks on a study's entries, so
-//! that a study says plainly where our runs agree with the seed and where they do not.
+//! Yuasa & Mori (2023)'s observations (docs/equations.md §5, the last column) as checks on a study's
+//! entries, so that a study says plainly where our runs agree with the paper and where they do not.
 //!
 //! Each claim is a comparison between schemes on one figure (lower is better), or a bound on
 //! one scheme's figure; a claim whose schemes are not all in the study is reported untested.
@@ -27,9 +27,9 @@ pub const ROLL_GROWTH: f64 = 3.0;
 /// A claim's outcome.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Verdict {
-    /// Our runs agree with the seed.
+    /// Our runs agree with Yuasa & Mori (2023).
     Holds,
-    /// Our runs disagree with the seed.
+    /// Our runs disagree with Yuasa & Mori (2023).
     Fails,
     /// A scheme the claim needs is not in the study, or a figure could not be measured.
     Untested,
@@ -46,10 +46,10 @@ impl Verdict {
     }
 }
 
-/// One of the seed's observations, checked.
+/// One of Yuasa & Mori (2023)'s observations, checked.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Claim {
-    /// The seed's observation.
+    /// The observation, as Yuasa & Mori (2023) make it.
     pub statement: &'static str,
     /// What it was checked as.
     pub test: String,
@@ -160,7 +160,7 @@ fn show(v: Option<f64>) -> String {
     v.map_or("-".into(), |v| format!("{v:.3e}"))
 }
 
-/// The seed's claims about `problem` (a label: `sod`, `strong-shock`, `pressure-equilibrium`,
+/// Yuasa & Mori (2023)'s claims about `problem` (a label: `sod`, `strong-shock`, `pressure-equilibrium`,
 /// `sedov`, `kelvin-helmholtz`; others have none), checked on `entries`. Entry labels are the
 /// scheme names of `gdisph study` (`ssph`, `disph`, `gsph`, `gdisph`, `gdisph-balsara`,
 /// `gdisph-beta`, …).

@@ -1,4 +1,4 @@
-//! The figure of merit of a run beside its L1 errors: what the seed's comparisons look at
+//! The figure of merit of a run beside its L1 errors: what Yuasa & Mori (2023)'s comparisons look at
 //! (docs/equations.md §5).
 //!
 //! | problem | figure |
@@ -45,7 +45,7 @@ pub struct ModeGrowth {
     /// The particle noise of the velocity field: the mass-weighted RMS of |v_i − ⟨v⟩_i|, with
     /// ⟨v⟩_i the normalised kernel average of the neighbours' velocities (i excluded), over
     /// the shear |v_h − v_l|. Smooth flow, even rolled up, gives little; particle-scale
-    /// disorder (the seed's "small-scale noise") gives much.
+    /// disorder (Yuasa & Mori (2023)'s "small-scale noise") gives much.
     pub velocity_noise: f64,
 }
 

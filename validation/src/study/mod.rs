@@ -1,12 +1,12 @@
 //! Studies: a problem run with several schemes, or in both precisions, each run validated
-//! against its exact solution and summarised by the figures the seed's comparisons use.
+//! against its exact solution and summarised by the figures Yuasa & Mori (2023)'s comparisons use.
 //!
 //! - [`run_validated`]: one run ([`gdisph_driver::run::run`]) whose final frame is checked
 //!   ([`crate::checker::validate`]), with its wall time, peak heap ([`memory`]) and, for
 //!   Kelvin–Helmholtz, the mode amplitude of every output;
 //! - [`figures`]: the problem-specific figure of merit of a run (post-shock velocity ringing,
 //!   pressure deviation, shock-radius error, mode growth and particle noise);
-//! - [`claims`]: the seed's observations (docs/equations.md §5) as checks on a study's rows;
+//! - [`claims`]: Yuasa & Mori (2023)'s observations (docs/equations.md §5) as checks on a study's rows;
 //! - [`precision`]: f32 against f64: the difference of two runs, and of every kernel and Riemann
 //!   solver evaluated in both precisions.
 //!
