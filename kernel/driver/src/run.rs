@@ -42,8 +42,8 @@ pub struct RunSpec {
 }
 
 impl RunSpec {
-    /// The kernel a scheme uses unless told otherwise: the Gaussian for GSPH (which the seed
-    /// notes does not work as well with compact kernels), the cubic spline otherwise.
+    /// The kernel a scheme uses unless told otherwise: the Gaussian for GSPH (which Yuasa & Mori
+    /// (2023) note does not work as well with compact kernels), the cubic spline otherwise.
     pub fn default_kernel(scheme: SchemeKind) -> KernelKind {
         match scheme {
             SchemeKind::Gsph | SchemeKind::GsphCase32 => KernelKind::Gaussian,

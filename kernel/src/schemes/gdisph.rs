@@ -1,4 +1,4 @@
-//! Godunov DISPH, the seed's scheme (Yuasa & Mori 2023; Yuasa & Mori 2023 eqs. 7–18 and 40).
+//! Godunov DISPH (Yuasa & Mori 2023 eqs. 7–18 and 40).
 
 use super::reconstruction::{Reconstruction, pair_star_state};
 use super::volume_element::{PairPressures, pair_force, switched_pressure};

@@ -23,7 +23,7 @@ pub enum GsphEnergy {
 /// du_i/dt = −Σ_j m_j p*_ij (v*_ij − v_i)·B_ij (Yuasa & Mori 2023 eq. 33; eq. 36 for Case 3-2).
 /// p*_ij and u*_ij come from the Riemann problem along e = (r_j − r_i)/|r_ij| with i on the
 /// left, so (v*_ij − v_i)·B_ij = (u*_ij − v_i·e)(e·B_ij). No viscosity parameter: the Riemann
-/// solver supplies the dissipation. The seed uses the Gaussian kernel with GSPH.
+/// solver supplies the dissipation. Yuasa & Mori (2023) use the Gaussian kernel with GSPH (docs/equations.md §4.5).
 ///
 /// ```
 /// use gdisph_kernel::IdealGas;

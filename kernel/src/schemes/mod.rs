@@ -336,7 +336,7 @@ pub trait Scheme<T: Real, const D: usize>: Copy + Send + Sync + fmt::Debug {
         false
     }
 
-    /// The particle's derived quantities from its density sum (docs/equations.md §1 and §5).
+    /// The particle's derived quantities from its density sum (docs/equations.md §1 and §4).
     ///
     /// y_i must be positive: an error names the problem otherwise, so that a NaN never enters
     /// the force pass.

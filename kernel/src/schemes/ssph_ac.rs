@@ -1,5 +1,5 @@
-//! Standard SPH with Price (2008) artificial conductivity (seed, "Artificial Thermal
-//! Conductivity" slide; Phantom's scheme).
+//! Standard SPH with Price (2008) artificial conductivity (Yuasa & Mori 2023,
+//! unnumbered; docs/equations.md §4.2; Phantom's scheme).
 
 use super::ssph::pressure_and_viscosity;
 use super::{Force, Pair, Scheme, SchemeError, Side, Viscosity, Weight, pair_gradients};

@@ -88,8 +88,8 @@ impl<T: Real> Viscosity<T> {
     }
 }
 
-/// The Balsara (1995) factor F_i = |∇·v|/(|∇·v| + |∇×v| + 10⁻⁴ c_i/h_i) (seed, Balsara switch
-/// slide): ≈ 1 in compression, ≈ 0 in shear. When every term vanishes (a static, cold gas) it is
+/// The Balsara (1995) factor F_i = |∇·v|/(|∇·v| + |∇×v| + 10⁻⁴ c_i/h_i) (Yuasa & Mori
+/// 2023 eq. 39): ≈ 1 in compression, ≈ 0 in shear. When every term vanishes (a static, cold gas) it is
 /// 1, which leaves the viscosity on; it has nothing to act on there anyway.
 ///
 /// ```

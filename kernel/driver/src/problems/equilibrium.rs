@@ -1,4 +1,4 @@
-//! The 2D pressure-equilibrium square (Saitoh & Makino 2013 §4.2; seed).
+//! The 2D pressure-equilibrium square (Saitoh & Makino 2013 §4.2; Yuasa & Mori 2023; docs/equations.md §5.2).
 
 use super::layout::Layout;
 use super::{LatticeKind, ProblemError, Region, fill};

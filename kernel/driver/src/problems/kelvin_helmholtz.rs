@@ -1,4 +1,4 @@
-//! The 2D Kelvin–Helmholtz instability: the seed's set-up (Yuasa & Mori 2023 eqs. 37–38) and McNally, Lyra
+//! The 2D Kelvin–Helmholtz instability: Yuasa & Mori (2023)'s set-up (eqs. 37–38) and McNally, Lyra
 //! & Passy (2012)'s.
 
 use super::layout::Layout;
@@ -8,7 +8,7 @@ use core::f64::consts::PI;
 /// Which Kelvin–Helmholtz set-up.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum KelvinHelmholtzVariant {
-    /// The seed's: a sharp density step ρ = 2 in 0.25 < y < 0.75 (1 outside), shear v_x = ±½
+    /// Yuasa & Mori (2023)'s: a sharp density step ρ = 2 in 0.25 < y < 0.75 (1 outside), shear v_x = ±½
     /// smoothed by R(y) (Yuasa & Mori 2023 eqs. 37–38), six wavelengths of v_y at y = 0.25 and 0.75.
     #[default]
     Seed,
@@ -33,7 +33,7 @@ pub struct KelvinHelmholtz {
 }
 
 impl KelvinHelmholtz {
-    /// The seed's set-up.
+    /// Yuasa & Mori (2023)'s set-up.
     pub fn seed() -> Self {
         Self { variant: KelvinHelmholtzVariant::Seed, p0: 2.5, gamma: 5.0 / 3.0, amplitude: 0.01, t_end: 2.8 }
     }
@@ -43,7 +43,7 @@ impl KelvinHelmholtz {
         Self { variant: KelvinHelmholtzVariant::McNally, p0: 2.5, gamma: 5.0 / 3.0, amplitude: 0.01, t_end: 1.5 }
     }
 
-    /// The perturbation's wavelength: 1/6 (seed: six wavelengths) or 1/2 (McNally).
+    /// The perturbation's wavelength: 1/6 (Yuasa & Mori 2023: six wavelengths) or 1/2 (McNally).
     pub fn wavelength(&self) -> f64 {
         match self.variant {
             KelvinHelmholtzVariant::Seed => 1.0 / 6.0,
@@ -52,7 +52,7 @@ impl KelvinHelmholtz {
     }
 
     /// The linear growth time τ_KH = λ (ρ_h + ρ_l)/(√(ρ_h ρ_l) |v_h − v_l|), ρ_h = 2, ρ_l = 1,
-    /// |Δv| = 1 (≈ 0.35 for the seed's set-up).
+    /// |Δv| = 1 (≈ 0.35 for Yuasa & Mori (2023)'s set-up; eq. 41).
     pub fn growth_time(&self) -> f64 {
         let (rho_h, rho_l, dv) = (2.0_f64, 1.0_f64, 1.0_f64);
         self.wavelength() * (rho_h + rho_l) / ((rho_h * rho_l).sqrt() * dv)
@@ -108,7 +108,7 @@ impl KelvinHelmholtz {
     pub fn velocity(&self, x: f64, y: f64) -> (f64, f64) {
         match self.variant {
             KelvinHelmholtzVariant::Seed => {
-                // Seed eqs. 37–38 with v_l = −½ outside and v_h = +½ in the band.
+                // Yuasa & Mori 2023 eqs. 37–38 with v_l = −½ outside and v_h = +½ in the band.
                 let r = 1.0 / (1.0 + (-2.0 * (y - 0.25) / 0.025).exp()) / (1.0 + (2.0 * (y - 0.75) / 0.025).exp());
                 let vx = -0.5 + r * (0.5 - -0.5);
                 // Six wavelengths at both interfaces, confined by Gaussians of width 0.05/√2

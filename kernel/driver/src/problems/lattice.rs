@@ -4,7 +4,7 @@
 /// How a density contrast is represented.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum LatticeKind {
-    /// Equal-mass particles, the density set by the spacing (the default; the seed's choice).
+    /// Equal-mass particles, the density set by the spacing (the default).
     #[default]
     EqualMass,
     /// One spacing everywhere (that of density 1), the density set by the masses.

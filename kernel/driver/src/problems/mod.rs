@@ -1,4 +1,4 @@
-//! The seed's test problems (docs/equations.md §5): parameters with their defaults in one place, and
+//! The test problems of Yuasa & Mori (2023) (docs/equations.md §5): parameters with their defaults in one place, and
 //! lattice initial conditions in 1D, 2D and 3D.
 //!
 //! `n` is the number of particles per unit length along x in the region at the problem's

@@ -10,7 +10,7 @@ use gdisph_kernel::{Real, Vector};
 /// a uniform gas at rest.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Sedov {
-    /// γ. Default 5/3 (the seed's).
+    /// γ. Default 5/3 (Yuasa & Mori 2023).
     pub gamma: f64,
     /// The blast energy E. Default 1.
     pub energy: f64,

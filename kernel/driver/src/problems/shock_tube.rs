@@ -29,7 +29,7 @@ impl ShockTube {
         Self { left: [1.0, 0.0, 1.0], right: [0.125, 0.0, 0.1], gamma: 1.4, x0: 0.0, t_end: 0.2 }
     }
 
-    /// The seed's strong shock: (1, 0, 1000) | (1, 0, 0.1), pressure ratio 10⁴, γ = 1.4
+    /// Yuasa & Mori (2023)'s strong shock: (1, 0, 1000) | (1, 0, 0.1), pressure ratio 10⁴, γ = 1.4
     /// (Yuasa & Mori 2023 eq. 21). t = 0.012 keeps its shock (speed ≈ 23) within the validated half-tube.
     pub fn strong_shock() -> Self {
         Self { left: [1.0, 0.0, 1000.0], right: [1.0, 0.0, 0.1], gamma: 1.4, x0: 0.0, t_end: 0.012 }
