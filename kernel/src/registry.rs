@@ -1,7 +1,7 @@
 //! Registries: one declaration per kind of thing chosen by name at run time (kernels, Riemann
 //! solvers, schemes, float precisions).
 //!
-//! [`registry!`](crate::registry) turns one list of `Variant = "name"` lines into the kind
+//! [`registry!`](mod@crate::registry) turns one list of `Variant = "name"` lines into the kind
 //! enum, its `ALL` and `NAMES` constants, `name()`, `Display`, `FromStr` with an
 //! [`UnknownName`] error whose text lists every valid name, and, when the variants name their
 //! types, the `Any` enum holding one value of any of them with a dispatch macro. Adding a
@@ -69,7 +69,7 @@ impl fmt::Display for UnknownName {
 
 impl core::error::Error for UnknownName {}
 
-/// Declares a registry (see the [module docs](crate::registry)).
+/// Declares a registry (see the [module docs](mod@crate::registry)).
 ///
 /// ```text
 /// registry! {

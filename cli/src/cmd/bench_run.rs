@@ -8,11 +8,14 @@
 //! bytes the run held at once, counted by the binary's allocator, divided by n³; the output
 //! frames are not kept).
 
-use crate::cmd::run::{SchemeArgs, summary_line};
-use crate::problem::{ProblemArgs, ProblemName};
+use crate::cmd::run::summary_line;
 use crate::{CliError, args};
 use clap::Args;
+use gdisph_driver::problems::{Problem, Sedov};
+use gdisph_driver::run::RunSpec;
 use gdisph_driver::run::run as run_problem;
+use gdisph_kernel::kernels::KernelKind;
+use gdisph_kernel::schemes::SchemeKind;
 use gdisph_validation::study::memory;
 use serde::Serialize;
 use std::io::Write;
@@ -64,15 +67,20 @@ pub fn run(a: &BenchRunArgs, out: &mut dyn Write) -> Result<(), CliError> {
     if a.sizes.is_empty() || a.sizes.iter().any(|&n| n < 2) || a.threads.is_empty() || a.threads.contains(&0) {
         return Err(CliError::input("--sizes and --threads need positive values (sizes at least 2)"));
     }
+    let scheme = args::named::<SchemeKind>(&a.scheme).map_err(|e| CliError::input(format!("--scheme {e}")))?;
+    let kernel = args::named::<KernelKind>(&a.kernel).map_err(|e| CliError::input(format!("--kernel {e}")))?;
     let mut sizes = a.sizes.clone();
     sizes.sort_unstable();
     let mut rows = Vec::new();
     for &n in &sizes {
         for &threads in &a.threads {
-            let scheme_args = SchemeArgs::for_bench(&a.scheme, &a.kernel, n, a.t_end, threads, a.global_dt)?;
-            let spec = scheme_args.spec(ProblemName::Sedov, &ProblemArgs::default(), 1)?;
+            let mut spec = RunSpec::new(Problem::Sedov(Sedov::default()), scheme, 3, n);
+            spec.kernel = kernel;
+            spec.t_end = a.t_end;
+            spec.threads = Some(threads);
+            spec.config.global_dt = a.global_dt;
             let (summary, peak) = memory::measure(|| run_problem(&spec, |_| Ok(()), |_| {}));
-            let summary = summary.map_err(|e| CliError::CheckFailed(e.to_string()))?;
+            let summary = summary.map_err(crate::cmd::run::run_error)?;
             let c = summary.counters;
             if !a.json {
                 writeln!(out, "{}", summary_line(&spec, &summary))?;

@@ -212,7 +212,7 @@ fn problem(a: &PrecisionArgs, name: ProblemName) -> Result<(String, String, Valu
             r.dim = Some(dim);
             r.precision = precision;
             let spec = r.spec(name, &a.params, 1)?;
-            let bar = cmd::run::ProgressBar::new(spec.t_end, false);
+            let bar = cmd::run::ProgressBar::new(false);
             let o = run_validated(&spec, &Options::default(), |p| bar.update(p))
                 .map_err(|e| CliError::CheckFailed(format!("{dim}D {}: {e}", spec.precision.name())))?;
             bar.finish();

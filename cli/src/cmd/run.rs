@@ -3,9 +3,9 @@
 use crate::problem::{ProblemArgs, ProblemName};
 use crate::{CliError, args};
 use clap::{Args, ValueEnum};
-use gdisph_driver::driver::{RunConfig, SmoothingLength};
-use gdisph_driver::problems::LatticeKind;
-use gdisph_driver::run::{Frame, Progress, RunSpec, Summary, run};
+use gdisph_driver::problems::{Deposit, LatticeKind, Problem};
+use gdisph_driver::run::{Frame, Initial, Progress, RunError, RunSpec, Summary, run_from};
+use gdisph_driver::{Defaults, RunConfig, SmoothingLength};
 use gdisph_kernel::kernels::KernelKind;
 use gdisph_kernel::riemann::SolverKind;
 use gdisph_kernel::schemes::{SchemeKind, SchemeOptions};
@@ -45,22 +45,22 @@ pub struct SchemeArgs {
     #[arg(long, value_parser = args::named::<KernelKind>)]
     pub kernel: Option<KernelKind>,
     /// The pair Riemann solver for GSPH and GDISPH.
-    #[arg(long, value_parser = args::named::<SolverKind>, default_value = "anrs")]
+    #[arg(long, value_parser = args::named::<SolverKind>, default_value_t = SchemeOptions::DEFAULT.solver)]
     pub solver: SolverKind,
     /// Second-order (reconstructed, limited) Riemann states.
     #[arg(long)]
     pub second_order: bool,
     /// α_AV of the artificial viscosity (SSPH, SSPH+AC, GDF, DISPH).
-    #[arg(long, value_parser = args::non_negative, default_value_t = 1.0)]
+    #[arg(long, value_parser = args::non_negative, default_value_t = SchemeOptions::DEFAULT.alpha_av)]
     pub alpha_av: f64,
     /// β_AV of the artificial viscosity.
-    #[arg(long, value_parser = args::non_negative, default_value_t = 2.0)]
+    #[arg(long, value_parser = args::non_negative, default_value_t = SchemeOptions::DEFAULT.beta_av)]
     pub beta_av: f64,
     /// The Balsara switch on the artificial viscosity.
     #[arg(long)]
     pub balsara: bool,
     /// α_u of the artificial conductivity (ssph-ac).
-    #[arg(long, value_parser = args::non_negative, default_value_t = 1.0)]
+    #[arg(long, value_parser = args::non_negative, default_value_t = SchemeOptions::DEFAULT.alpha_u)]
     pub alpha_u: f64,
     /// The dimension (default: the problem's).
     #[arg(long, value_parser = args::dimension)]
@@ -78,10 +78,10 @@ pub struct SchemeArgs {
     #[arg(long, value_enum, default_value_t = Lattice::EqualMass)]
     pub lattice: Lattice,
     /// η in h = η (m/ρ)^{1/D}.
-    #[arg(long, value_parser = args::positive, default_value_t = 1.2)]
+    #[arg(long, value_parser = args::positive, default_value_t = Defaults::ETA)]
     pub eta: f64,
-    /// C_CFL of the Courant condition.
-    #[arg(long, value_parser = args::positive, default_value_t = 0.3)]
+    /// C_CFL of the Courant condition dt ≤ C_CFL h/v_sig.
+    #[arg(long, value_parser = args::positive, default_value_t = Defaults::COURANT)]
     pub courant: f64,
     /// One time step for all particles instead of hierarchical bins.
     #[arg(long)]
@@ -114,44 +114,22 @@ pub struct RunArgs {
     /// No progress bar and no per-snapshot lines.
     #[arg(long)]
     pub quiet: bool,
-    /// The final snapshot.
+    /// Start from this initial-conditions file (SWIFT/GADGET HDF5 layout, singular or plural
+    /// dataset names, periodic box [0, Header/BoxSize)) instead of the problem's lattice; the
+    /// problem's flags give what the file cannot say (γ, and `--center` for Sedov).
+    #[arg(long)]
+    pub ic: Option<PathBuf>,
+    /// Sedov: how the blast energy is deposited on the lattice: `equal` shares it among the
+    /// particles within the central kernel support (SWIFT's example), `kernel` weights it by
+    /// W(r, h0).
+    #[arg(long, value_parser = |s: &str| s.parse::<Deposit>())]
+    pub deposit: Option<Deposit>,
+    /// The final snapshot (missing folders are created).
     #[arg(long)]
     pub out: PathBuf,
 }
 
 impl SchemeArgs {
-    /// The arguments `gdisph bench run` uses: `scheme` and `kernel` by name, 3D, `n`, `t_end`,
-    /// `threads`, defaults otherwise.
-    pub fn for_bench(
-        scheme: &str,
-        kernel: &str,
-        n: usize,
-        t_end: f64,
-        threads: usize,
-        global_dt: bool,
-    ) -> Result<Self, CliError> {
-        Ok(Self {
-            scheme: args::named::<SchemeKind>(scheme).map_err(|e| CliError::input(format!("--scheme {e}")))?,
-            beta: None,
-            kernel: Some(args::named::<KernelKind>(kernel).map_err(|e| CliError::input(format!("--kernel {e}")))?),
-            solver: SolverKind::Anrs,
-            second_order: false,
-            alpha_av: 1.0,
-            beta_av: 2.0,
-            balsara: false,
-            alpha_u: 1.0,
-            dim: Some(3),
-            n: Some(n),
-            t_end: Some(t_end),
-            precision: args::Precision::F64,
-            lattice: Lattice::EqualMass,
-            eta: 1.2,
-            courant: 0.3,
-            global_dt,
-            threads: Some(threads),
-        })
-    }
-
     /// The run specification for `problem` (with `snapshots` outputs).
     pub fn spec(&self, name: ProblemName, params: &ProblemArgs, snapshots: usize) -> Result<RunSpec, CliError> {
         let problem = params.problem(name)?;
@@ -224,7 +202,7 @@ pub fn write_frame(frame: &Frame, spec: &RunSpec, path: &Path, format: Format) -
 /// The one-line summary of a run.
 pub fn summary_line(spec: &RunSpec, s: &Summary) -> String {
     format!(
-        "{} {}D {} with {} ({}, {}): {} particles, {} steps ({} events), {:.2} s (density {:.2} for {} updates, force {:.2} for {} pairs, other {:.2}), {:.3e} particle-updates/s, energy error {:+.2e}{}, momentum error {:.1e}",
+        "{} {}D {} with {} ({}, {}): {} particles, {} steps (finest bin {}, {} wake-ups, {} grid builds), {:.2} s (density {:.2} and force {:.2} for {} updates and {} pairs, other {:.2}), {:.3e} particle-updates/s, energy error {:+.2e}{}, momentum error {:.1e}",
         spec.problem.name(),
         spec.dim,
         spec.precision.name(),
@@ -233,11 +211,13 @@ pub fn summary_line(spec: &RunSpec, s: &Summary) -> String {
         if spec.scheme.uses_riemann_solver() { spec.options.solver.name() } else { "no solver" },
         s.particles,
         s.counters.steps,
-        s.counters.events,
+        s.counters.finest_bin,
+        s.counters.wake_ups,
+        s.counters.grid_builds,
         s.wall_seconds,
         s.counters.seconds_density,
-        s.counters.density_updates,
         s.counters.seconds_force,
+        s.counters.particle_updates,
         s.counters.pair_evaluations,
         s.counters.seconds_other,
         s.counters.particle_updates as f64 / s.wall_seconds.max(1e-9),
@@ -255,8 +235,9 @@ pub fn summary_line(spec: &RunSpec, s: &Summary) -> String {
 pub struct ProgressBar(Option<indicatif::ProgressBar>);
 
 impl ProgressBar {
-    /// A bar up to `t_end`, shown only when stderr is a terminal and not `quiet`.
-    pub fn new(t_end: f64, quiet: bool) -> Self {
+    /// A bar (of the run's fraction done), shown only when stderr is a terminal and not
+    /// `quiet`.
+    pub fn new(quiet: bool) -> Self {
         if quiet || !std::io::stderr().is_terminal() {
             return Self(None);
         }
@@ -265,7 +246,6 @@ impl ProgressBar {
             indicatif::ProgressStyle::with_template("{bar:40} t = {msg} [{elapsed_precise}]")
                 .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
         );
-        let _ = t_end;
         Self(Some(bar))
     }
 
@@ -290,22 +270,38 @@ impl ProgressBar {
 
 /// Runs `gdisph run`.
 pub fn run_command(a: &RunArgs, out: &mut dyn Write) -> Result<(), CliError> {
-    let spec = a.run.spec(a.problem, &a.params, a.snapshots)?;
+    let mut spec = a.run.spec(a.problem, &a.params, a.snapshots)?;
+    match (&mut spec.problem, a.deposit) {
+        (Problem::Sedov(s), Some(d)) => s.deposit = d,
+        (_, Some(_)) => return Err(CliError::input("--deposit applies to the sedov problem only")),
+        _ => {}
+    }
+    let ic = match &a.ic {
+        Some(path) => {
+            let snapshot = gdisph_snapshot::Snapshot::read(path)
+                .map_err(|e| CliError::input(format!("--ic {}: {e}", path.display())))?;
+            spec.dim = snapshot.dimension;
+            Some(snapshot)
+        }
+        None => None,
+    };
     let format = a.format.unwrap_or(match a.out.extension().and_then(|e| e.to_str()) {
         Some("csv") => Format::Csv,
         _ => Format::Hdf5,
     });
     if let Some(dir) = a.out.parent()
         && !dir.as_os_str().is_empty()
-        && !dir.is_dir()
     {
-        return Err(CliError::input(format!("--out {}: the folder {} does not exist", a.out.display(), dir.display())));
+        std::fs::create_dir_all(dir)
+            .map_err(|e| CliError::input(format!("--out {}: cannot create {}: {e}", a.out.display(), dir.display())))?;
     }
-    let bar = ProgressBar::new(spec.t_end, a.quiet);
+    let bar = ProgressBar::new(a.quiet);
     let mut index = 0usize;
     let mut lines = Vec::new();
-    let result = run(
+    let initial = ic.as_ref().map_or(Initial::Lattice, Initial::File);
+    let result = run_from(
         &spec,
+        initial,
         |frame| {
             let path = snapshot_path(&a.out, index, spec.snapshots);
             if index > 0 || spec.snapshots > 1 {
@@ -328,10 +324,7 @@ pub fn run_command(a: &RunArgs, out: &mut dyn Write) -> Result<(), CliError> {
         |p| bar.update(p),
     );
     bar.finish();
-    let summary = result.map_err(|e| match e {
-        gdisph_driver::run::RunError::Output(m) => CliError::input(m),
-        other => CliError::CheckFailed(other.to_string()),
-    })?;
+    let summary = result.map_err(run_error)?;
     if !a.quiet {
         for l in &lines {
             writeln!(out, "{l}")?;
@@ -339,4 +332,10 @@ pub fn run_command(a: &RunArgs, out: &mut dyn Write) -> Result<(), CliError> {
     }
     writeln!(out, "{}", summary_line(&spec, &summary))?;
     Ok(())
+}
+
+/// A driver error as the CLI reports it: invalid input (exit 2) or a run that failed on its
+/// own (exit 3).
+pub fn run_error(e: RunError) -> CliError {
+    if e.is_invalid_input() { CliError::input(e.to_string()) } else { CliError::CheckFailed(e.to_string()) }
 }

@@ -136,7 +136,7 @@ pub fn entries(
             (r.alpha_av, r.beta_av) = (0.0, 0.0);
         }
         let spec = r.spec(problem, params, snapshots)?;
-        let bar = cmd::run::ProgressBar::new(spec.t_end, false);
+        let bar = cmd::run::ProgressBar::new(false);
         let outcome = run_validated(&spec, options, |p| bar.update(p));
         bar.finish();
         match outcome.map_err(|e| e.to_string()).and_then(|o| figure(&o).map(|f| (o, f)).map_err(|e| e.to_string())) {

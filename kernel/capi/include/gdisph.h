@@ -648,7 +648,8 @@ typedef struct gdisph_derived_f32 {
      */
     float sound_speed;
     /**
-     * The grad-h factor f_i = (1 + h_i/(D y_i) ∂y_i/∂h_i)^−1 (Ω_i floored at 0.01).
+     * The grad-h factor F_i: f_i = (1 + h_i/(D ρ_i) ∂ρ_i/∂h_i)^−1 (Ω_i floored at
+     * 0.01) in SSPH, 1 in DISPH and GDISPH (which carry `grad_h_correction`).
      */
     float f_grad;
     /**
@@ -663,6 +664,15 @@ typedef struct gdisph_derived_f32 {
      * The Balsara factor F_i = |∇·v|/(|∇·v| + |∇×v| + 10⁻⁴ c_i/h_i) ∈ [0, 1].
      */
     float balsara;
+    /**
+     * The kernel mass density Σ_j m_j W_ij(h_i) (what h is solved from).
+     */
+    float mass_density;
+    /**
+     * Hopkins (2013)'s grad-h correction C_i = h_i ∂y_i/∂h_i / (D ρ_i Ω_i) of DISPH
+     * and GDISPH (zero in SSPH).
+     */
+    float grad_h_correction;
 } gdisph_derived_f32;
 
 /**
@@ -788,7 +798,8 @@ typedef struct gdisph_derived_f64 {
      */
     double sound_speed;
     /**
-     * The grad-h factor f_i = (1 + h_i/(D y_i) ∂y_i/∂h_i)^−1 (Ω_i floored at 0.01).
+     * The grad-h factor F_i: f_i = (1 + h_i/(D ρ_i) ∂ρ_i/∂h_i)^−1 (Ω_i floored at
+     * 0.01) in SSPH, 1 in DISPH and GDISPH (which carry `grad_h_correction`).
      */
     double f_grad;
     /**
@@ -803,6 +814,15 @@ typedef struct gdisph_derived_f64 {
      * The Balsara factor F_i = |∇·v|/(|∇·v| + |∇×v| + 10⁻⁴ c_i/h_i) ∈ [0, 1].
      */
     double balsara;
+    /**
+     * The kernel mass density Σ_j m_j W_ij(h_i) (what h is solved from).
+     */
+    double mass_density;
+    /**
+     * Hopkins (2013)'s grad-h correction C_i = h_i ∂y_i/∂h_i / (D ρ_i Ω_i) of DISPH
+     * and GDISPH (zero in SSPH).
+     */
+    double grad_h_correction;
 } gdisph_derived_f64;
 
 /**

@@ -241,7 +241,8 @@ macro_rules! float_types {
                 pub pressure: $t,
                 /// c_i = √(γ P_i/ρ_i).
                 pub sound_speed: $t,
-                /// The grad-h factor f_i = (1 + h_i/(D y_i) ∂y_i/∂h_i)^−1 (Ω_i floored at 0.01).
+                /// The grad-h factor F_i: f_i = (1 + h_i/(D ρ_i) ∂ρ_i/∂h_i)^−1 (Ω_i floored at
+                /// 0.01) in SSPH, 1 in DISPH and GDISPH (which carry `grad_h_correction`).
                 pub f_grad: $t,
                 /// ∇·v_i = −(1/y_i) Σ_j x_j v_ij·∇_i W_ij(h_i).
                 pub div_v: $t,
@@ -249,6 +250,11 @@ macro_rules! float_types {
                 pub curl_v: $t,
                 /// The Balsara factor F_i = |∇·v|/(|∇·v| + |∇×v| + 10⁻⁴ c_i/h_i) ∈ [0, 1].
                 pub balsara: $t,
+                /// The kernel mass density Σ_j m_j W_ij(h_i) (what h is solved from).
+                pub mass_density: $t,
+                /// Hopkins (2013)'s grad-h correction C_i = h_i ∂y_i/∂h_i / (D ρ_i Ω_i) of DISPH
+                /// and GDISPH (zero in SSPH).
+                pub grad_h_correction: $t,
             }
 
             impl [<gdisph_derived_ $t>] {
@@ -265,6 +271,8 @@ macro_rules! float_types {
                         div_v: self.div_v,
                         curl_v: self.curl_v,
                         balsara: self.balsara,
+                        mass_density: self.mass_density,
+                        grad_h_correction: self.grad_h_correction,
                     }
                 }
             }
@@ -292,6 +300,8 @@ macro_rules! float_types {
                 assert!(offset_of!(C, div_v) == offset_of!(R, div_v));
                 assert!(offset_of!(C, curl_v) == offset_of!(R, curl_v));
                 assert!(offset_of!(C, balsara) == offset_of!(R, balsara));
+                assert!(offset_of!(C, mass_density) == offset_of!(R, mass_density));
+                assert!(offset_of!(C, grad_h_correction) == offset_of!(R, grad_h_correction));
             };
 
             impl From<Derived<$t>> for [<gdisph_derived_ $t>] {
@@ -307,6 +317,8 @@ macro_rules! float_types {
                         div_v: d.div_v,
                         curl_v: d.curl_v,
                         balsara: d.balsara,
+                        mass_density: d.mass_density,
+                        grad_h_correction: d.grad_h_correction,
                     }
                 }
             }

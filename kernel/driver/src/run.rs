@@ -1,9 +1,11 @@
 //! One run of a test problem with a scheme, end to end: initial conditions, the driver, output
-//! frames at evenly spaced times, and a summary. Generic code underneath; this module turns the
-//! run-time choices (precision, dimension, scheme, kernel) into one monomorphised run.
+//! frames at evenly spaced times (predictions: they do not change the run), and a summary.
+//! The run-time choices of precision and dimension select one of six monomorphised runs; the
+//! kernel and the scheme are dispatched inside the loops ([`AnyKernel`], [`AnyScheme`]).
 
-use crate::driver::{Counters, DriverError, RunConfig, Simulation, Totals};
-use crate::problems::{LatticeKind, Problem, ProblemError};
+use crate::problems::{LatticeKind, Problem, ProblemError, from_snapshot};
+use crate::simulation::{State, Totals, totals};
+use crate::{Counters, DriverError, RunConfig, Simulation};
 use gdisph_kernel::kernels::{AnyKernel, KernelKind};
 use gdisph_kernel::schemes::{AnyScheme, SchemeKind, SchemeOptions};
 use gdisph_kernel::{IdealGas, Real};
@@ -42,6 +44,26 @@ pub struct RunSpec {
 }
 
 impl RunSpec {
+    /// `scheme` on `problem` in `dim` dimensions with `n` particles per unit length, to the
+    /// problem's end time, with every other choice at its default (one output, f64, the
+    /// scheme's default kernel, [`RunConfig::default`]).
+    pub fn new(problem: Problem, scheme: SchemeKind, dim: usize, n: usize) -> Self {
+        Self {
+            problem,
+            scheme,
+            options: SchemeOptions::DEFAULT,
+            kernel: Self::default_kernel(scheme),
+            dim,
+            n,
+            t_end: problem.t_end(),
+            precision: Precision::F64,
+            snapshots: 1,
+            lattice: LatticeKind::EqualMass,
+            config: RunConfig::default(),
+            threads: None,
+        }
+    }
+
     /// The kernel a scheme uses unless told otherwise: the Gaussian for GSPH (which Yuasa & Mori
     /// (2023) note does not work as well with compact kernels), the cubic spline otherwise.
     pub fn default_kernel(scheme: SchemeKind) -> KernelKind {
@@ -136,8 +158,11 @@ pub struct Frame {
     pub velocities: Vec<[f64; 3]>,
     /// Masses.
     pub masses: Vec<f64>,
-    /// Densities (the scheme's ρ: m q/U for density-independent schemes).
+    /// The kernel mass densities Σ_j m_j W_ij(h_i), whatever the scheme smooths.
     pub densities: Vec<f64>,
+    /// The scheme's own densities: the mass density for SSPH-type schemes, m q/U for
+    /// DISPH-type ones.
+    pub scheme_densities: Vec<f64>,
     /// Specific internal energies.
     pub internal_energies: Vec<f64>,
     /// Pressures.
@@ -221,10 +246,41 @@ pub enum RunError {
     Output(String),
 }
 
-/// Runs `spec`, handing each frame (t = 0 first, then the outputs) to `sink` and progress
-/// reports to `progress`.
+/// Where a run's particles come from.
+#[derive(Clone, Copy, Debug)]
+pub enum Initial<'a> {
+    /// The problem's own lattice set-up.
+    Lattice,
+    /// An initial-conditions file in the SWIFT/GADGET layout ([`from_snapshot`]); the problem
+    /// gives γ and what the checker needs (e.g. the Sedov centre).
+    File(&'a Snapshot),
+}
+
+impl RunError {
+    /// Whether the error is about the input (the problem's parameters, the initial conditions,
+    /// an unwritable output) rather than a run that failed on its own.
+    pub fn is_invalid_input(&self) -> bool {
+        match self {
+            RunError::Problem(_) | RunError::Invalid(_) | RunError::Output(_) => true,
+            RunError::Driver(e) => e.is_invalid_input(),
+        }
+    }
+}
+
+/// Runs `spec` from the problem's own initial conditions, handing each frame (t = 0 first,
+/// then the outputs) to `sink` and progress reports to `progress`.
 pub fn run(
     spec: &RunSpec,
+    sink: impl FnMut(&Frame) -> Result<(), String> + Send,
+    progress: impl FnMut(&Progress) + Send,
+) -> Result<Summary, RunError> {
+    run_from(spec, Initial::Lattice, sink, progress)
+}
+
+/// Runs `spec` from `initial` (see [`run`]).
+pub fn run_from(
+    spec: &RunSpec,
+    initial: Initial<'_>,
     mut sink: impl FnMut(&Frame) -> Result<(), String> + Send,
     mut progress: impl FnMut(&Progress) + Send,
 ) -> Result<Summary, RunError> {
@@ -240,7 +296,7 @@ pub fn run(
     let mut body = move || -> Result<Summary, RunError> {
         macro_rules! go {
             ($t:ty, $d:literal) => {
-                run_generic::<$t, $d>(spec, &mut sink, &mut progress)
+                run_generic::<$t, $d>(spec, initial, &mut sink, &mut progress)
             };
         }
         match (spec.precision, spec.dim) {
@@ -264,20 +320,31 @@ pub fn run(
 
 fn run_generic<T: Real, const D: usize>(
     spec: &RunSpec,
+    initial: Initial<'_>,
     sink: &mut dyn FnMut(&Frame) -> Result<(), String>,
     progress: &mut dyn FnMut(&Progress),
 ) -> Result<Summary, RunError> {
     let start = Instant::now();
-    let ic = spec.problem.initial_conditions::<T, D>(spec.n, spec.lattice, spec.config.smoothing.eta)?;
+    let ic = match initial {
+        Initial::Lattice => spec.problem.initial_conditions::<T, D>(spec.n, spec.lattice, spec.config.smoothing.eta)?,
+        Initial::File(snapshot) => from_snapshot::<T, D>(
+            snapshot,
+            spec.problem.gamma(),
+            spec.config.smoothing.eta,
+            spec.kernel.support_factor::<f64>(),
+        )?,
+    };
     let gas = IdealGas::new(T::lit(ic.gamma)).map_err(|e| RunError::Invalid(e.to_string()))?;
     let scheme: AnyScheme<T> = spec.scheme.build(gas, &spec.options);
     let kernel = AnyKernel::from(spec.kernel);
-    let mut sim = Simulation::new(kernel, scheme, ic.domain, ic.particles, ic.ids, 0.0, spec.config)?;
-    let start_totals = sim.totals();
+    let mut sim = Simulation::new(kernel, scheme, ic.domain, ic.particles, ic.ids, 0.0, spec.t_end, spec.config)?;
+    let first = sim.state_at(0.0);
+    let start_totals = totals(&first.particles);
     let e0 = start_totals.energy();
-    sink(&frame(&sim)).map_err(RunError::Output)?;
+    sink(&frame(&first, &sim)).map_err(RunError::Output)?;
+    let mut last = first;
     for k in 1..=spec.snapshots {
-        let t_out = spec.t_end * k as f64 / spec.snapshots as f64;
+        let t_out = if k == spec.snapshots { spec.t_end } else { spec.t_end * k as f64 / spec.snapshots as f64 };
         let t_end = spec.t_end;
         sim.advance_to(t_out, |s| {
             let c = s.counters();
@@ -289,15 +356,15 @@ fn run_generic<T: Real, const D: usize>(
                 updates_per_second: c.particle_updates as f64 / elapsed,
             });
         })?;
-        sim.refresh_density()?;
-        sink(&frame(&sim)).map_err(RunError::Output)?;
+        last = sim.state_at(t_out);
+        sink(&frame(&last, &sim)).map_err(RunError::Output)?;
     }
-    let totals = sim.totals();
+    let totals = totals(&last.particles);
     let momentum: f64 =
         totals.momentum.iter().zip(&start_totals.momentum).map(|(p, q)| (p - q) * (p - q)).sum::<f64>().sqrt();
-    let scale: f64 = sim.particles().iter().map(|p| p.mass.as_f64() * p.velocity.cast::<f64>().norm()).sum();
+    let scale: f64 = last.particles.iter().map(|p| p.mass.as_f64() * p.velocity.cast::<f64>().norm()).sum();
     Ok(Summary {
-        particles: sim.particles().len(),
+        particles: sim.len(),
         counters: sim.counters(),
         wall_seconds: start.elapsed().as_secs_f64(),
         energy_error: (totals.energy() - e0) / e0,
@@ -305,14 +372,14 @@ fn run_generic<T: Real, const D: usize>(
     })
 }
 
-/// The simulation's state as a frame in id order.
-fn frame<T: Real, const D: usize, K, S>(sim: &Simulation<T, D, K, S>) -> Frame
+/// A state as a frame in id order.
+fn frame<T: Real, const D: usize, K, S>(state: &State<T, D>, sim: &Simulation<T, D, K, S>) -> Frame
 where
     K: gdisph_kernel::kernels::Kernel<T, D>,
     S: gdisph_kernel::schemes::Scheme<T, D>,
 {
-    let mut order: Vec<usize> = (0..sim.ids().len()).collect();
-    order.sort_by_key(|&i| sim.ids()[i]);
+    let mut order: Vec<usize> = (0..state.ids.len()).collect();
+    order.sort_by_key(|&i| state.ids[i]);
     let pad = |v: gdisph_kernel::Vector<T, D>| -> [f64; 3] {
         let mut out = [0.0; 3];
         for k in 0..D {
@@ -320,8 +387,7 @@ where
         }
         out
     };
-    let p = sim.particles();
-    let d = sim.derived();
+    let (p, d) = (&state.particles, &state.derived);
     let domain = sim.domain();
     let mut box_lo = [0.0; 3];
     let mut box_size = [1.0; 3];
@@ -330,18 +396,19 @@ where
         box_size[k] = domain.size[k].as_f64();
     }
     Frame {
-        time: sim.time(),
+        time: state.time,
         dim: D,
         box_lo,
         box_size,
         positions: order.iter().map(|&i| pad(p[i].position)).collect(),
         velocities: order.iter().map(|&i| pad(p[i].velocity)).collect(),
         masses: order.iter().map(|&i| p[i].mass.as_f64()).collect(),
-        densities: order.iter().map(|&i| d[i].rho.as_f64()).collect(),
+        densities: order.iter().map(|&i| d[i].mass_density.as_f64()).collect(),
+        scheme_densities: order.iter().map(|&i| d[i].rho.as_f64()).collect(),
         internal_energies: order.iter().map(|&i| p[i].u.as_f64()).collect(),
         pressures: order.iter().map(|&i| d[i].pressure.as_f64()).collect(),
         smoothing_lengths: order.iter().map(|&i| p[i].h.as_f64()).collect(),
-        ids: order.iter().map(|&i| sim.ids()[i]).collect(),
-        totals: FrameTotals::from(&sim.totals()),
+        ids: order.iter().map(|&i| state.ids[i]).collect(),
+        totals: FrameTotals::from(&totals(p)),
     }
 }

@@ -94,17 +94,22 @@ pub struct SchemeOptions {
     pub beta: Option<f64>,
 }
 
+impl SchemeOptions {
+    /// The defaults, in one place (the command line reads them).
+    pub const DEFAULT: SchemeOptions = SchemeOptions {
+        alpha_av: 1.0,
+        beta_av: 2.0,
+        balsara_viscosity: false,
+        alpha_u: 1.0,
+        solver: SolverKind::Anrs,
+        second_order: false,
+        beta: None,
+    };
+}
+
 impl Default for SchemeOptions {
     fn default() -> Self {
-        Self {
-            alpha_av: 1.0,
-            beta_av: 2.0,
-            balsara_viscosity: false,
-            alpha_u: 1.0,
-            solver: SolverKind::Anrs,
-            second_order: false,
-            beta: None,
-        }
+        Self::DEFAULT
     }
 }
 

@@ -132,6 +132,33 @@ impl Weight {
     }
 }
 
+impl<T: Real> Derived<T> {
+    /// The quantities predicted a time τ after the density pass that gave `self`, for a
+    /// particle that is not active then (docs/equations.md §7.5; SWIFT's
+    /// `hydro_predict_extra`): every density scales with g = exp(−τ ∇·v_i) (the continuity
+    /// equation at fixed ∇·v), the weight and y with u for [`Weight::InternalEnergy`], and P
+    /// and c follow from the equation of state at the predicted u. `u0` is the particle's u at
+    /// the density pass, `u` the predicted one; the grad-h terms, ∇·v, |∇×v| and the Balsara
+    /// factor are kept.
+    #[inline(always)]
+    pub fn predicted(&self, gas: &IdealGas<T>, weight: Weight, g: T, u0: T, u: T) -> Self {
+        let mass_density = self.mass_density * g;
+        let (rho, x, y, pressure) = match weight {
+            Weight::Mass => {
+                let rho = self.rho * g;
+                (rho, self.x, rho, gas.pressure(rho, u))
+            }
+            Weight::InternalEnergy => {
+                let ratio = if u0 > T::zero() { u / u0 } else { T::one() };
+                let y = self.y * g * ratio;
+                (self.rho * g, self.x * ratio, y, gas.g8 * y)
+            }
+        };
+        let sound_speed = gas.sound_speed(rho, pressure);
+        Self { rho, x, y, pressure, sound_speed, mass_density, ..*self }
+    }
+}
+
 /// What the density pass accumulates for one particle.
 ///
 /// `#[repr(C)]`, fields in declaration order: the layout of the C interface's density sum.
@@ -214,8 +241,8 @@ impl<T: Real> DensitySum<T> {
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 #[repr(C)]
 pub struct Derived<T> {
-    /// ρ_i as the scheme's equations, the Riemann states and the snapshots use it: y_i for
-    /// [`Weight::Mass`], m_i q_i/U_i = q_i/u_i for [`Weight::InternalEnergy`] (docs/equations.md §4).
+    /// ρ_i as the scheme's equations and the Riemann states use it: y_i for [`Weight::Mass`],
+    /// m_i q_i/U_i = q_i/u_i for [`Weight::InternalEnergy`] (docs/equations.md §4).
     pub rho: T,
     /// The smoothed quantity y_i = Σ_j x_j W_ij(h_i) (ρ_i or q_i).
     pub y: T,
@@ -225,7 +252,11 @@ pub struct Derived<T> {
     pub pressure: T,
     /// c_i = √(γ P_i/ρ_i).
     pub sound_speed: T,
-    /// The grad-h factor f_i = (1 + h_i/(D y_i) ∂y_i/∂h_i)^{−1} (Yuasa & Mori 2023 eq. 13).
+    /// The grad-h factor F_i of the pair force's h_i term (docs/equations.md §4.9):
+    /// f_i = (1 + h_i/(D ρ_i) ∂ρ_i/∂h_i)^{−1} for [`Weight::Mass`], whose h is set by ρ_i
+    /// itself (Springel & Hernquist 2002); for [`Weight::InternalEnergy`] as [`GradH`] says
+    /// (1 with Hopkins (2013)'s [`grad_h_correction`](Self::grad_h_correction), or the same
+    /// form with q in place of ρ).
     pub f_grad: T,
     /// ∇·v_i = −(1/y_i) Σ_j x_j v_ij·∇_i W_ij(h_i).
     pub div_v: T,
@@ -233,6 +264,16 @@ pub struct Derived<T> {
     pub curl_v: T,
     /// The Balsara factor F_i ∈ [0, 1] ([`balsara_factor`]).
     pub balsara: T,
+    /// The kernel mass density Σ_j m_j W_ij(h_i), whatever the scheme smooths: what the
+    /// smoothing length is solved from and what snapshots write as `Densities` (it equals
+    /// [`rho`](Self::rho) for [`Weight::Mass`]).
+    pub mass_density: T,
+    /// Hopkins (2013)'s grad-h correction C_i = h_i ∂y_i/∂h_i / (D ρ_i Ω_i),
+    /// Ω_i = 1 + h_i/(D ρ_i) ∂ρ_i/∂h_i, for a smoothed y_i = Σ_j x_j W_ij(h_i) whose h_i is set
+    /// by the mass density ρ_i (docs/equations.md §4.9): the pair term of i with j carries
+    /// x_j f_ij = x_j F_i − m_j C_i. Zero for [`Weight::Mass`] (there f_ij = f_i exactly) and
+    /// for [`GradH::Smoothed`].
+    pub grad_h_correction: T,
 }
 
 /// One pair's (or a whole neighbour loop's) contribution to a particle's equations of motion.
@@ -320,6 +361,31 @@ impl From<crate::riemann::RiemannError> for SchemeError {
 /// does not break them.
 pub const OMEGA_FLOOR: f64 = 0.01;
 
+/// The grad-h term of the schemes that smooth y = q while h_i is solved from the mass density
+/// (docs/equations.md §4.9). SSPH-type schemes (y = ρ) have one exact form, f_i = 1/Ω_i.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GradH {
+    /// Hopkins (2013) eq. 18's correction: the pair term of i with j carries
+    /// x_j F_i − m_j C_i with F_i = 1 and C_i = h_i ∂q_i/∂h_i / (D ρ_i Ω_i). The energy
+    /// equation is then exactly the work of the solved volume (`kernel/driver/tests/grad_h.rs`),
+    /// but where u jumps by orders of magnitude C_i is of the hot side's u and the cold
+    /// particles' terms x_j F_i − m_j C_i change sign: their u is driven to zero (3D Sedov at
+    /// 32³: the time step collapses; with the terms clamped at zero, 10 % energy error).
+    Hopkins,
+    /// f_i = (1 + h_i/(D q_i) ∂q_i/∂h_i)^{−1} from q itself (Saitoh & Makino 2013 eq. 14 with
+    /// h from the neighbour count): not the exact derivative when h follows ρ, but
+    /// f_i ∈ (0, 1/Ω_floor], so the pair terms keep their sign, and small for a cold particle
+    /// beside hot ones. Total energy and momentum are still conserved to round-off (the pair
+    /// terms stay antisymmetric). The default, by measurement (3D Sedov 32³: energy error
+    /// 1e-12 with one step, 1e-3 with time bins).
+    Smoothed,
+}
+
+impl GradH {
+    /// The form [`finish_density`] uses.
+    pub const DEFAULT: GradH = GradH::Smoothed;
+}
+
 /// An SPH scheme: its density weight and its pair force.
 pub trait Scheme<T: Real, const D: usize>: Copy + Send + Sync + fmt::Debug {
     /// The scheme's CLI name (`"gdisph"`, …).
@@ -354,10 +420,22 @@ pub trait Scheme<T: Real, const D: usize>: Copy + Send + Sync + fmt::Debug {
     ) -> Result<Force<T, D>, SchemeError>;
 }
 
-/// The density-pass finish shared by every scheme (see [`Scheme::finish_density`]).
+/// The density-pass finish shared by every scheme (see [`Scheme::finish_density`]), with the
+/// default grad-h form [`GradH::DEFAULT`].
 pub fn finish_density<T: Real, const D: usize>(
     gas: &IdealGas<T>,
     weight: Weight,
+    p: &Particle<T, D>,
+    sum: &DensitySum<T>,
+) -> Result<Derived<T>, SchemeError> {
+    finish_density_with(gas, weight, GradH::DEFAULT, p, sum)
+}
+
+/// [`finish_density`] with the grad-h form of the y = q schemes chosen by the caller.
+pub fn finish_density_with<T: Real, const D: usize>(
+    gas: &IdealGas<T>,
+    weight: Weight,
+    grad_h: GradH,
     p: &Particle<T, D>,
     sum: &DensitySum<T>,
 ) -> Result<Derived<T>, SchemeError> {
@@ -380,13 +458,27 @@ pub fn finish_density<T: Real, const D: usize>(
         Weight::InternalEnergy => (y / p.u, gas.g8 * y),
     };
     let sound_speed = gas.sound_speed(rho, pressure);
-    let omega = T::one() + p.h / (T::from_count(D) * y) * sum.dy_dh;
-    let f_grad = omega.max(T::lit(OMEGA_FLOOR)).recip();
+    // h_i is solved from the mass density ρ_i h_i^D = m_i η^D in every scheme (the neighbour
+    // count stays fixed where u jumps), so Ω_i is the mass density's; with y = q the grad-h
+    // term is the caller's choice of [`GradH`].
+    let mass_density = sum.rho;
+    if !(mass_density > T::zero() && mass_density.is_finite()) {
+        return Err(SchemeError::NonPositiveDensity { value: mass_density.as_f64() });
+    }
+    let h_over_d = p.h / T::from_count(D);
+    let omega = (T::one() + h_over_d / mass_density * sum.drho_dh).max(T::lit(OMEGA_FLOOR));
+    let (f_grad, grad_h_correction) = match weight {
+        Weight::Mass => (omega.recip(), T::zero()),
+        Weight::InternalEnergy => match grad_h {
+            GradH::Smoothed => ((T::one() + h_over_d / y * sum.dy_dh).max(T::lit(OMEGA_FLOOR)).recip(), T::zero()),
+            GradH::Hopkins => (T::one(), h_over_d * sum.dy_dh / (mass_density * omega)),
+        },
+    };
     let inv_y = y.recip();
     let div_v = -sum.div * inv_y;
     let curl_v = sum.curl.norm() * inv_y;
     let balsara = balsara_factor(div_v, curl_v, sound_speed, p.h);
-    Ok(Derived { rho, y, x, pressure, sound_speed, f_grad, div_v, curl_v, balsara })
+    Ok(Derived { rho, y, x, pressure, sound_speed, f_grad, div_v, curl_v, balsara, mass_density, grad_h_correction })
 }
 
 /// The pair signal velocity v_sig,ij = c_i + c_j − 3 min(0, w_ij), w_ij = v_ij·r_ij/|r_ij|

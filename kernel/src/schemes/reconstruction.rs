@@ -69,12 +69,24 @@ impl<T: Real, const D: usize> GradientSum<T, D> {
     }
 }
 
-/// van Leer's harmonic limiter of a particle slope `a` against the central slope `b`:
-/// 2ab/(a + b) when they agree in sign, else 0. Its magnitude is at most 2 min(|a|, |b|).
+/// The states of a pair at its midpoint from the particles' values f_i, f_j at distance r and
+/// their slopes along the pair axis, each limited against the central slope (f_j − f_i)/r
+/// by `minmod`: monotone (each state lies between its particle's value and the pair mean,
+/// so the two never cross and no new extremum appears) and exact for a linear profile whose
+/// slopes are exact (docs/equations.md §4.10; Inutsuka 2002, Murante et al. 2011).
 #[inline(always)]
-fn van_leer<T: Real>(a: T, b: T) -> T {
-    let ab = a * b;
-    if ab > T::zero() { T::lit(2.0) * ab / (a + b) } else { T::zero() }
+pub fn limited_states<T: Real>(f_i: T, f_j: T, slope_i: T, slope_j: T, r: T) -> (T, T) {
+    let half = T::lit(0.5) * r;
+    let central = (f_j - f_i) / r;
+    (f_i + half * minmod(slope_i, central), f_j - half * minmod(slope_j, central))
+}
+
+/// The minmod limiter of a particle slope `a` against the central slope `b`: the smaller in
+/// magnitude when they agree in sign, else 0. With |slope| ≤ |b| each extrapolated state
+/// stays between its particle's value and the pair's mean, so the two states never cross.
+#[inline(always)]
+fn minmod<T: Real>(a: T, b: T) -> T {
+    if a * b > T::zero() { if a.abs() < b.abs() { a } else { b } } else { T::zero() }
 }
 
 /// The pair's star pressure and velocity (p*, u*), with i on the left and j on the right along
@@ -94,12 +106,7 @@ pub fn pair_star_state<T: Real, const D: usize, S: RiemannSolver<T>>(
     let u_j = j.particle.velocity.dot(e);
     let (left, right) = match (reconstruction, i.gradients, j.gradients) {
         (Reconstruction::SecondOrder, Some(gi), Some(gj)) => {
-            let half = T::lit(0.5) * pair.r;
-            let inv_r = pair.r.recip();
-            let limited = |f_i: T, f_j: T, slope_i: T, slope_j: T| {
-                let central = (f_j - f_i) * inv_r;
-                (f_i + half * van_leer(slope_i, central), f_j - half * van_leer(slope_j, central))
-            };
+            let limited = |f_i: T, f_j: T, slope_i: T, slope_j: T| limited_states(f_i, f_j, slope_i, slope_j, pair.r);
             let axial = |g: &Gradients<T, D>| -> T {
                 let mut s = T::zero();
                 for k in 0..D {
@@ -125,14 +132,67 @@ pub fn pair_star_state<T: Real, const D: usize, S: RiemannSolver<T>>(
 
 #[cfg(test)]
 mod tests {
-    use super::van_leer;
+    extern crate std;
+    use super::*;
+    use crate::kernels::CubicSpline;
+    use std::vec::Vec;
+
+    /// The limited states of every neighbouring pair of a 1D lattice with profile f (unit
+    /// weights, spacing dx): slopes from the SPH gradient pass, as the driver computes them.
+    fn states(f: impl Fn(f64) -> f64) -> Vec<(f64, f64, f64, f64, f64)> {
+        let dx = 0.01;
+        let n = 60;
+        let x: Vec<f64> = (0..n).map(|k| k as f64 * dx).collect();
+        let h = 1.2 * dx;
+        let k = CubicSpline;
+        let slope = |i: usize| -> f64 {
+            let mut s = 0.0;
+            for j in 0..n {
+                let r = x[i] - x[j];
+                if j != i {
+                    let g = Kernel::<f64, 1>::gradient(&k, Vector::new([r]), r.abs(), h)[0];
+                    s += dx * (f(x[j]) - f(x[i])) * g;
+                }
+            }
+            s
+        };
+        (10..n - 11)
+            .map(|i| {
+                let (l, r) = limited_states(f(x[i]), f(x[i + 1]), slope(i), slope(i + 1), dx);
+                (f(x[i]), f(x[i + 1]), l, r, f(x[i] + 0.5 * dx))
+            })
+            .collect()
+    }
+
+    fn between(v: f64, a: f64, b: f64) -> bool {
+        v >= a.min(b) && v <= a.max(b)
+    }
 
     #[test]
-    fn van_leer_is_bounded_and_zero_at_extrema() {
-        assert_eq!(van_leer(1.0_f64, -1.0), 0.0);
-        assert_eq!(van_leer(0.0_f64, 3.0), 0.0);
-        assert_eq!(van_leer(2.0_f64, 2.0), 2.0);
-        let v = van_leer(10.0_f64, 1.0);
-        assert!(v > 1.0 && v <= 2.0);
+    fn a_step_gets_no_new_extrema_and_states_do_not_cross() {
+        for (f_i, f_j, l, r, _) in states(|x| if x < 0.3 { 1.0 } else { 0.125 }) {
+            let mean = 0.5 * (f_i + f_j);
+            assert!(between(l, f_i, mean) && between(r, mean, f_j), "{f_i} {f_j}: {l} {r}");
+        }
+    }
+
+    #[test]
+    fn a_smooth_ramp_is_reconstructed_to_second_order() {
+        // A linear ramp: the lattice gradient is exact to the kernel's normalisation error
+        // (below 1 % at η = 1.2), so both states meet at the midpoint value within 1 % of the
+        // jump, where the first-order states are 50 % of the jump away.
+        for (f_i, f_j, l, r, mid) in states(|x| 2.0 + 3.0 * x) {
+            let jump = (f_j - f_i).abs();
+            assert!((l - mid).abs() < 0.01 * jump && (r - mid).abs() < 0.01 * jump, "{l} {r} vs {mid}");
+            assert!(between(l, f_i, f_j) && between(r, f_i, f_j));
+        }
+    }
+
+    #[test]
+    fn minmod_is_bounded_and_zero_at_extrema() {
+        assert_eq!(minmod(1.0_f64, -1.0), 0.0);
+        assert_eq!(minmod(0.0_f64, 3.0), 0.0);
+        assert_eq!(minmod(2.0_f64, 3.0), 2.0);
+        assert_eq!(minmod(-5.0_f64, -1.0), -1.0);
     }
 }

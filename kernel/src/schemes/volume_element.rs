@@ -1,7 +1,10 @@
 //! The pair force shared by SSPH, DISPH and GDISPH (see the [module docs](super)).
 //!
-//! m_i dv_i/dt = −Σ_j x_i x_j [ f_i P̃_i/y_i² ∇_i W_ij(h_i) + f_j P̃_j/y_j² ∇_i W_ij(h_j) ],
-//! m_i du_i/dt = f_i Σ_j P̃_i x_i x_j/y_i² v_ij·∇_i W_ij(h_i).
+//! m_i dv_i/dt = −Σ_j [ x_i x_j f_ij P̃_i/y_i² ∇_i W_ij(h_i) + x_i x_j f_ji P̃_j/y_j² ∇_i W_ij(h_j) ],
+//! m_i du_i/dt = Σ_j x_i x_j f_ij P̃_i/y_i² v_ij·∇_i W_ij(h_i),
+//!
+//! with x_j f_ij = x_j F_i − m_j C_i ([`Derived::f_grad`](super::Derived::f_grad),
+//! [`Derived::grad_h_correction`](super::Derived::grad_h_correction); docs/equations.md §4.9).
 //!
 //! With x = m, y = ρ and P̃ = P this is SSPH with grad-h terms (Springel & Hernquist 2002;
 //! docs/equations.md §4); with x = U, y = q it is DISPH (Saitoh & Makino 2013 eqs. 18–19; Yuasa & Mori 2023 eqs.
@@ -35,9 +38,15 @@ pub fn pair_force<T: Real, const D: usize>(
 ) -> (Vector<T, D>, T) {
     let (di, dj) = (i.derived, j.derived);
     // x_i/m_i is exactly 1 for mass weights (and u_i for energy weights).
-    let per_mass = di.x / i.particle.mass * dj.x;
-    let a_i = di.f_grad * p.i / (di.y * di.y) * per_mass;
-    let a_j = dj.f_grad * p.j / (dj.y * dj.y) * per_mass;
+    let x_i_per_m = di.x / i.particle.mass;
+    // x_j f_ij = x_j F_i − m_j C_i and x_i f_ji = x_i F_j − m_i C_j (Hopkins 2013); the
+    // corrections are exactly zero for mass weights, which leaves F_i x_i x_j/m_i untouched.
+    let p_i = p.i / (di.y * di.y);
+    let p_j = p.j / (dj.y * dj.y);
+    let g_ij = dj.x * di.f_grad - j.particle.mass * di.grad_h_correction;
+    let g_ji = di.x * dj.f_grad - i.particle.mass * dj.grad_h_correction;
+    let a_i = p_i * x_i_per_m * g_ij;
+    let a_j = p_j * (dj.x / i.particle.mass) * g_ji;
     let dv_dt = -(grad_i * a_i + grad_j * a_j);
     let du_dt = a_i * (i.particle.velocity - j.particle.velocity).dot(grad_i);
     (dv_dt, du_dt)

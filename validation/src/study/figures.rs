@@ -11,7 +11,8 @@
 use super::{Outcome, StudyError};
 use crate::analysis::kelvin_helmholtz::growth_rate;
 use crate::checker::{Extras, ShockTubeReference, wrapped_x};
-use gdisph_driver::driver::{CellGrid, Domain};
+use gdisph_driver::Domain;
+use gdisph_driver::cells::CellGrid;
 use gdisph_driver::problems::{KelvinHelmholtz, Problem, ShockTube};
 use gdisph_kernel::Vector;
 use gdisph_kernel::kernels::{AnyKernel, Kernel, KernelKind};
@@ -189,12 +190,14 @@ pub fn velocity_noise(snapshot: &Snapshot, kernel: KernelKind) -> f64 {
     let domain = Domain::periodic(lo, Vector::new([snapshot.box_size[0], snapshot.box_size[1]]));
     let support = |h: f64| Kernel::<f64, 2>::support_radius(&kernel, h);
     let reach = snapshot.smoothing_lengths.iter().fold(0.0_f64, |a, &h| a.max(support(h)));
-    let grid = CellGrid::new(&domain, &pos, reach);
+    let (grid, order) = CellGrid::build(&domain, &pos, reach);
+    let sorted: Vec<Vector<f64, 2>> = order.iter().map(|&k| pos[k as usize]).collect();
     let (mut num, mut mass) = (0.0, 0.0);
     for (i, &x_i) in pos.iter().enumerate() {
         let h = snapshot.smoothing_lengths[i];
         let (mut w_sum, mut v_sum) = (0.0, [0.0; 2]);
-        grid.for_each_within(x_i, support(h), |j, r| {
+        grid.for_each_within(&sorted, x_i, support(h), 0.0, |k, r| {
+            let j = order[k] as usize;
             if j != i {
                 let w = snapshot.masses[j] / snapshot.densities[j] * Kernel::<f64, 2>::w(&kernel, r.norm(), h);
                 w_sum += w;

@@ -7,7 +7,7 @@ use super::precision::run_difference;
 use super::{Entry, run_validated};
 use crate::checker::{Options, ShockTubeReference};
 use approx::assert_abs_diff_eq;
-use gdisph_driver::driver::RunConfig;
+use gdisph_driver::RunConfig;
 use gdisph_driver::problems::{LatticeKind, Problem, ShockTube};
 use gdisph_driver::run::{Precision, RunSpec};
 use gdisph_kernel::kernels::KernelKind;

@@ -31,6 +31,7 @@ impl Problem {
                 for (k, c) in ["center_x", "center_y", "center_z"].iter().zip(s.center) {
                     put(k, c);
                 }
+                m.insert("deposit".into(), MetaValue::Str(s.deposit.name().into()));
             }
             Problem::PressureEquilibrium(p) => {
                 put("p0", p.p0);
@@ -71,6 +72,11 @@ impl Problem {
                 center: [get("center_x")?, get("center_y")?, get("center_z")?],
                 ambient_pressure: get("ambient_pressure")?,
                 t_end: get("t_end")?,
+                deposit: metadata
+                    .get("deposit")
+                    .and_then(MetaValue::as_str)
+                    .and_then(|d| d.parse().ok())
+                    .unwrap_or_default(),
             }),
             "pressure-equilibrium" => Problem::PressureEquilibrium(PressureEquilibrium {
                 p0: get("p0")?,

@@ -6,6 +6,7 @@
 //! so `sedov` in 3D with n = 32 has 32³ particles.
 
 mod equilibrium;
+mod from_file;
 mod kelvin_helmholtz;
 mod lattice;
 mod layout;
@@ -14,12 +15,13 @@ mod sedov;
 mod shock_tube;
 
 pub use equilibrium::PressureEquilibrium;
+pub use from_file::from_snapshot;
 pub use kelvin_helmholtz::{KelvinHelmholtz, KelvinHelmholtzVariant, mcnally_profile};
 pub use lattice::{LatticeKind, Region, Site, fill};
-pub use sedov::Sedov;
+pub use sedov::{Deposit, Sedov};
 pub use shock_tube::ShockTube;
 
-use crate::driver::Domain;
+use crate::domain::Domain;
 use gdisph_kernel::schemes::Particle;
 use gdisph_kernel::{IdealGas, Real, Vector};
 

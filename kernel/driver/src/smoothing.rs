@@ -24,7 +24,8 @@ pub struct SmoothingLength {
 
 impl Default for SmoothingLength {
     fn default() -> Self {
-        Self { eta: 1.2, tolerance: 1e-6, max_iterations: 50 }
+        use crate::config::Defaults;
+        Self { eta: Defaults::ETA, tolerance: Defaults::H_TOLERANCE, max_iterations: Defaults::H_MAX_ITERATIONS }
     }
 }
 

@@ -1,0 +1,294 @@
+//! Cell-linked lists: particles binned into a regular grid by a counting sort, O(N).
+//!
+//! The grid does not own the particles: [`CellGrid::build`] returns the permutation that puts
+//! them in cell order, the caller stores its arrays in that order, and a cell is then a
+//! contiguous index range of the caller's arrays, read sequentially by a query. Between two
+//! builds the particles drift; a query of radius r visits the cells within r + δ, δ the
+//! largest drift since the build, and tests the current positions, so the grid stays exact
+//! until it is rebuilt (when δ grows beyond a fraction of a cell, as SWIFT does).
+
+use crate::domain::Domain;
+use gdisph_kernel::{Real, Vector};
+
+/// Particles (in cell order) sorted into a regular grid of cells.
+#[derive(Clone, Debug)]
+pub struct CellGrid<T, const D: usize> {
+    domain: Domain<T, D>,
+    lo: Vector<T, D>,
+    inv_width: Vector<T, D>,
+    cells: [usize; D],
+    /// `start[c]..start[c + 1]`: the particles of cell c.
+    start: Vec<u32>,
+    /// The width the grid was asked for (a query of this radius visits 3^D cells).
+    width: T,
+}
+
+impl<T: Real, const D: usize> CellGrid<T, D> {
+    /// Bins `positions` (inside the box along its periodic directions) into cells of width at
+    /// least `width`, in a box whose periodic directions are `domain`'s and whose open ones
+    /// span the particles. Returns the grid, valid for the particles reordered by the returned
+    /// permutation (`order[k]` is the index, in `positions`, of the k-th particle in cell
+    /// order).
+    pub fn build(domain: &Domain<T, D>, positions: &[Vector<T, D>], width: T) -> (Self, Vec<u32>) {
+        let mut lo = domain.lo;
+        let mut extent = domain.size;
+        for k in 0..D {
+            if !domain.periodic[k] {
+                // Open directions: the particles' bounding box.
+                let (mut a, mut b) = (T::infinity(), T::neg_infinity());
+                for x in positions {
+                    a = a.min(x[k]);
+                    b = b.max(x[k]);
+                }
+                if a > b {
+                    (a, b) = (T::zero(), T::zero());
+                }
+                lo[k] = a;
+                extent[k] = (b - a).max(width);
+            }
+        }
+        let mut cells = [1usize; D];
+        let mut inv_width = Vector::zero();
+        for k in 0..D {
+            let n = (extent[k] / width).floor().as_f64();
+            // Cap the grid so that a tiny width cannot ask for billions of cells.
+            cells[k] = (n as usize).clamp(1, 1 << 20);
+            inv_width[k] = T::from_count(cells[k]) / extent[k];
+        }
+        let mut grid = Self { domain: *domain, lo, inv_width, cells, start: Vec::new(), width };
+        let total: usize = cells.iter().product();
+        let index: Vec<u32> = positions.iter().map(|x| grid.cell_of(*x) as u32).collect();
+        let mut start = vec![0u32; total + 1];
+        for &c in &index {
+            start[c as usize + 1] += 1;
+        }
+        for c in 0..total {
+            start[c + 1] += start[c];
+        }
+        let mut fill = start.clone();
+        let mut order = vec![0u32; positions.len()];
+        for (i, &c) in index.iter().enumerate() {
+            order[fill[c as usize] as usize] = i as u32;
+            fill[c as usize] += 1;
+        }
+        grid.start = start;
+        (grid, order)
+    }
+
+    /// The width the cells were built for.
+    pub fn width(&self) -> T {
+        self.width
+    }
+
+    /// The box.
+    pub fn domain(&self) -> &Domain<T, D> {
+        &self.domain
+    }
+
+    fn coordinate(&self, x: Vector<T, D>, k: usize) -> usize {
+        let c = ((x[k] - self.lo[k]) * self.inv_width[k]).floor().as_f64();
+        if c <= 0.0 { 0 } else { (c as usize).min(self.cells[k] - 1) }
+    }
+
+    fn cell_of(&self, x: Vector<T, D>) -> usize {
+        let mut c = 0;
+        for k in (0..D).rev() {
+            c = c * self.cells[k] + self.coordinate(x, k);
+        }
+        c
+    }
+
+    /// Calls `f(j, r_ij)` for every particle j (including i itself, with r_ij = 0) whose
+    /// minimum-image separation from `x_i` is below `radius`, reading the particles' current
+    /// `positions` (in the cell order of the build), each within `drift` of where it was
+    /// binned. Any radius works: the search covers as many cells as it takes (every cell once
+    /// when the radius spans the box).
+    #[inline]
+    pub fn for_each_within(
+        &self,
+        positions: &[Vector<T, D>],
+        x_i: Vector<T, D>,
+        radius: T,
+        drift: T,
+        mut f: impl FnMut(usize, Vector<T, D>),
+    ) {
+        let radius2 = radius * radius;
+        let reach = radius + drift;
+        // Per direction: the first cell and the count of cells to visit (each once), and
+        // whether the search wraps around the whole periodic box.
+        let mut first = [0i64; D];
+        let mut span = [0usize; D];
+        let mut spans_box = false;
+        for k in 0..D {
+            let n = self.cells[k] as i64;
+            let c = self.coordinate(x_i, k) as i64;
+            let m = (reach * self.inv_width[k]).ceil().as_f64().min(n as f64) as i64;
+            let (lo, hi) = if self.domain.periodic[k] {
+                if 2 * m + 1 >= n || reach + reach >= self.domain.size[k] {
+                    spans_box = true;
+                    (0, n - 1)
+                } else {
+                    (c - m, c + m)
+                }
+            } else {
+                ((c - m).max(0), (c + m).min(n - 1))
+            };
+            first[k] = lo;
+            span[k] = (hi - lo + 1) as usize;
+        }
+        let mut idx = [0usize; D];
+        loop {
+            // The cell, and the period by which its particles are imaged towards x_i when the
+            // visited index ran past the box: one subtraction per particle and component then
+            // gives the minimum image (particles stay within `drift` of their cell, and the
+            // reach is below half the box here).
+            let mut cell = 0;
+            let mut x_shifted = x_i;
+            for k in (0..D).rev() {
+                let raw = first[k] + idx[k] as i64;
+                let n = self.cells[k] as i64;
+                let wrapped = raw.rem_euclid(n);
+                cell = cell * self.cells[k] + wrapped as usize;
+                if raw != wrapped {
+                    x_shifted[k] -= T::from_count((raw - wrapped).unsigned_abs() as usize / self.cells[k])
+                        * self.domain.size[k]
+                        * if raw > wrapped { T::one() } else { -T::one() };
+                }
+            }
+            let range = self.start[cell] as usize..self.start[cell + 1] as usize;
+            let offset = range.start;
+            if spans_box {
+                for (k, &x_j) in positions[range].iter().enumerate() {
+                    let d = self.domain.minimum_image(x_i - x_j);
+                    if d.norm2() < radius2 {
+                        f(offset + k, d);
+                    }
+                }
+            } else {
+                for (k, &x_j) in positions[range].iter().enumerate() {
+                    let d = x_shifted - x_j;
+                    if d.norm2() < radius2 {
+                        f(offset + k, d);
+                    }
+                }
+            }
+            let mut k = 0;
+            loop {
+                if k == D {
+                    return;
+                }
+                idx[k] += 1;
+                if idx[k] < span[k] {
+                    break;
+                }
+                idx[k] = 0;
+                k += 1;
+            }
+        }
+    }
+}
+
+/// A grid over a subset of the particles (those with the largest supports), rebuilt at every
+/// use: `members[k]` is the index of its k-th particle in the caller's arrays.
+#[derive(Clone, Debug)]
+pub struct SubGrid<T, const D: usize> {
+    grid: CellGrid<T, D>,
+    members: Vec<u32>,
+    positions: Vec<Vector<T, D>>,
+}
+
+impl<T: Real, const D: usize> SubGrid<T, D> {
+    /// The grid of the particles `members` at `positions[members]`, with cells of `width`.
+    pub fn new(domain: &Domain<T, D>, positions: &[Vector<T, D>], members: Vec<u32>, width: T) -> Self {
+        let xs: Vec<Vector<T, D>> = members.iter().map(|&j| domain.wrap(positions[j as usize])).collect();
+        let (grid, order) = CellGrid::build(domain, &xs, width);
+        let members: Vec<u32> = order.iter().map(|&k| members[k as usize]).collect();
+        let positions = order.iter().map(|&k| xs[k as usize]).collect();
+        Self { grid, members, positions }
+    }
+
+    /// Whether the subset is empty.
+    pub fn is_empty(&self) -> bool {
+        self.members.is_empty()
+    }
+
+    /// Calls `f(j, r_ij)` for every member j within `radius` of `x_i` (minimum image), with j
+    /// the caller's index.
+    #[inline]
+    pub fn for_each_within(&self, x_i: Vector<T, D>, radius: T, mut f: impl FnMut(usize, Vector<T, D>)) {
+        if self.members.is_empty() {
+            return;
+        }
+        let x_i = self.grid.domain.wrap(x_i);
+        self.grid.for_each_within(&self.positions, x_i, radius, T::zero(), |k, d| f(self.members[k] as usize, d));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn brute<const D: usize>(domain: &Domain<f64, D>, x: &[Vector<f64, D>], xi: Vector<f64, D>, r: f64) -> Vec<usize> {
+        let mut v: Vec<usize> = (0..x.len()).filter(|&j| domain.minimum_image(xi - x[j]).norm() < r).collect();
+        v.sort();
+        v
+    }
+
+    fn points<const D: usize>(n: usize, seed: u64) -> Vec<Vector<f64, D>> {
+        let mut s = seed;
+        let mut next = || {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        (0..n).map(|_| Vector::from_fn(|_| next() - 0.5)).collect()
+    }
+
+    fn check<const D: usize>(periodic: bool, n: usize, width: f64, radius: f64, drift: f64) {
+        let domain = Domain { lo: Vector::splat(-0.5), size: Vector::splat(1.0), periodic: [periodic; D] };
+        let x = points::<D>(n, 12345);
+        let (grid, order) = CellGrid::build(&domain, &x, width);
+        let mut sorted: Vec<Vector<f64, D>> = order.iter().map(|&i| x[i as usize]).collect();
+        // Drift every particle by up to `drift` (without wrapping, as the driver does).
+        let kicks = points::<D>(n, 999);
+        for (p, k) in sorted.iter_mut().zip(&kicks) {
+            *p += *k * (2.0 * drift / (D as f64).sqrt());
+        }
+        for i in 0..n {
+            let mut found = Vec::new();
+            grid.for_each_within(&sorted, sorted[i], radius, drift, |j, _| found.push(j));
+            found.sort();
+            assert_eq!(found, brute(&domain, &sorted, sorted[i], radius), "D={D} periodic={periodic} i={i}");
+        }
+    }
+
+    #[test]
+    fn finds_exactly_the_brute_force_neighbours_after_drift() {
+        for periodic in [true, false] {
+            for drift in [0.0, 0.01] {
+                check::<1>(periodic, 200, 0.05, 0.05, drift);
+                check::<2>(periodic, 400, 0.1, 0.1, drift);
+                check::<3>(periodic, 500, 0.2, 0.2, drift);
+                // Fewer than three cells per direction, and radii other than the width.
+                check::<2>(periodic, 100, 0.45, 0.3, drift);
+                check::<2>(periodic, 300, 0.05, 0.13, drift);
+                check::<2>(periodic, 300, 0.05, 0.02, drift);
+            }
+        }
+    }
+
+    #[test]
+    fn a_subgrid_finds_its_members() {
+        let domain = Domain { lo: Vector::splat(-0.5), size: Vector::splat(1.0), periodic: [true; 2] };
+        let x = points::<2>(300, 7);
+        let members: Vec<u32> = (0..300).filter(|k| k % 7 == 0).collect();
+        let sub = SubGrid::new(&domain, &x, members.clone(), 0.2);
+        for i in [0, 5, 77, 299] {
+            let mut found = Vec::new();
+            sub.for_each_within(x[i], 0.3, |j, _| found.push(j));
+            found.sort();
+            let mut expected: Vec<usize> = brute(&domain, &x, x[i], 0.3);
+            expected.retain(|j| members.contains(&(*j as u32)));
+            assert_eq!(found, expected);
+        }
+    }
+}

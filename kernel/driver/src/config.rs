@@ -1,0 +1,58 @@
+//! The driver's parameters, with every default in one place ([`Defaults`]): the command line
+//! reads them (`default_value_t = Defaults::COURANT`), [`RunConfig::default`] is built from
+//! them, and the benchmarks use them.
+
+use crate::smoothing::SmoothingLength;
+
+/// The defaults of every run parameter, chosen by measurement (docs/results.md, "Defaults"):
+/// the Sod L1 errors on SWIFT's and PySPH's set-ups and the Sedov blast's wall time.
+#[derive(Clone, Copy, Debug)]
+pub struct Defaults;
+
+impl Defaults {
+    /// C_CFL in dt ≤ C_CFL h/v_sig (h = H/γ_K, H the support radius).
+    pub const COURANT: f64 = 0.3;
+    /// C_a in dt ≤ C_a √(h/|a|).
+    pub const FORCE_FACTOR: f64 = 0.3;
+    /// C_u in dt ≤ C_u u/|du/dt| while a particle cools.
+    pub const ENERGY_FACTOR: f64 = 0.3;
+    /// η in h = η (m/ρ)^{1/D}.
+    pub const ETA: f64 = 1.2;
+    /// The relative tolerance of the smoothing-length solve.
+    pub const H_TOLERANCE: f64 = 1e-6;
+    /// The smoothing-length solve's iteration cap.
+    pub const H_MAX_ITERATIONS: u32 = 50;
+    /// The neighbour limiter: no particle steps more than 2^MAX_BIN_GAP times longer than a
+    /// neighbour (Saitoh & Makino 2009).
+    pub const MAX_BIN_GAP: u8 = 2;
+}
+
+/// Time-stepping and neighbour-search parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RunConfig {
+    /// The smoothing-length solve.
+    pub smoothing: SmoothingLength,
+    /// C_CFL in dt ≤ C_CFL h / v_sig ([`Defaults::COURANT`]).
+    pub courant: f64,
+    /// C_a in dt ≤ C_a √(h/|a|) ([`Defaults::FORCE_FACTOR`]).
+    pub force_factor: f64,
+    /// C_u in dt ≤ C_u u/|du/dt| for cooling particles ([`Defaults::ENERGY_FACTOR`]).
+    pub energy_factor: f64,
+    /// One bin for all particles (the finest any of them needs). Default off.
+    pub global_dt: bool,
+    /// The limiter's largest bin gap between neighbours ([`Defaults::MAX_BIN_GAP`]).
+    pub max_bin_gap: u8,
+}
+
+impl Default for RunConfig {
+    fn default() -> Self {
+        Self {
+            smoothing: SmoothingLength::default(),
+            courant: Defaults::COURANT,
+            force_factor: Defaults::FORCE_FACTOR,
+            energy_factor: Defaults::ENERGY_FACTOR,
+            global_dt: false,
+            max_bin_gap: Defaults::MAX_BIN_GAP,
+        }
+    }
+}

@@ -1,0 +1,162 @@
+//! The density pass for the active particles: the smoothing-length solve, the density sums
+//! and the scheme's finish (docs/equations.md §4), then, for schemes that reconstruct, the
+//! gradient pass.
+
+use crate::domain::Domain;
+use crate::error::DriverError;
+use crate::neighbours::Neighbours;
+use crate::smoothing::{SmoothingLength, Solved};
+use crate::state::Particles;
+use gdisph_kernel::kernels::Kernel;
+use gdisph_kernel::schemes::{DensitySum, Derived, GradientSum, Gradients, Pair, Particle, Scheme};
+use gdisph_kernel::{Real, Vector};
+use rayon::prelude::*;
+
+/// The gather radius of the h solve, in units of the predicted support: a solve whose h
+/// grows beyond it gathers again, 1.5 times wider.
+const GATHER_FACTOR: f64 = 1.25;
+
+/// A worker's reused buffers: the candidate neighbours (index, r_ij, r) and their (m_j, r).
+type Buffers<T, const D: usize> = (Vec<(usize, Vector<T, D>, T)>, Vec<(T, T)>);
+
+/// Solves h and the density sums of every particle in `active` from the current positions,
+/// velocities and energies, and writes h and the derived quantities.
+pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
+    kernel: &K,
+    scheme: &S,
+    smoothing: &SmoothingLength,
+    domain: &Domain<T, D>,
+    neighbours: &Neighbours<T, D>,
+    p: &mut Particles<T, D>,
+    active: &[u32],
+) -> Result<(), DriverError> {
+    let limit = T::lit(0.5 * 0.999_999) * domain.smallest_periodic_size();
+    let weight = scheme.weight();
+    let results: Vec<Result<(T, Derived<T>), DriverError>> = {
+        let (work, positions, ids) = (&p.work, &p.positions, &p.ids);
+        active
+            .par_iter()
+            .map_init(
+                || (Vec::new(), Vec::new()),
+                |(candidates, masses): &mut Buffers<T, D>, &i| {
+                    let i = i as usize;
+                    let pi = &work[i];
+                    let mut reach = (kernel.support_radius(pi.h) * T::lit(GATHER_FACTOR)).min(limit);
+                    let h = loop {
+                        candidates.clear();
+                        neighbours.gather(positions, i, reach, |j, d| candidates.push((j, d, d.norm())));
+                        masses.clear();
+                        masses.extend(candidates.iter().map(|&(j, _, r)| (work[j].mass, r)));
+                        match smoothing.solve(kernel, pi.mass, pi.h, masses, reach) {
+                            Solved::Converged { h, .. } => break h,
+                            Solved::OutOfReach if reach < limit => reach = (reach * T::lit(1.5)).min(limit),
+                            Solved::NotConverged { h } => {
+                                return Err(DriverError::SmoothingLength {
+                                    id: ids[i],
+                                    reason: format!(
+                                        "no convergence in {} iterations (last h = {:e})",
+                                        smoothing.max_iterations,
+                                        h.as_f64()
+                                    ),
+                                });
+                            }
+                            Solved::OutOfReach => {
+                                return Err(DriverError::SmoothingLength {
+                                    id: ids[i],
+                                    reason: "its support would exceed half the periodic box (too few neighbours)"
+                                        .into(),
+                                });
+                            }
+                        }
+                    };
+                    let me = Particle { h, ..*pi };
+                    let mut sum = DensitySum::default();
+                    for &(j, d, r) in candidates.iter() {
+                        if j == i {
+                            sum.add_self(kernel, weight.of(&me), &me);
+                        } else {
+                            sum.add_neighbour(kernel, weight.of(&work[j]), &me, &work[j], &Pair { r_ij: d, r });
+                        }
+                    }
+                    scheme
+                        .finish_density(&me, &sum)
+                        .map(|d| (h, d))
+                        .map_err(|source| DriverError::Scheme { id: ids[i], source })
+                },
+            )
+            .collect()
+    };
+    for (&i, r) in active.iter().zip(results) {
+        let (h, d) = r?;
+        let i = i as usize;
+        p.work[i].h = h;
+        p.derived[i] = d;
+    }
+    Ok(())
+}
+
+/// The gradients ∇ρ, ∇P, ∇v of every particle in `active`, from its neighbours' current
+/// (fresh or predicted) values (docs/equations.md §4.10).
+pub fn gradient_pass<T: Real, const D: usize, K: Kernel<T, D>>(
+    kernel: &K,
+    neighbours: &Neighbours<T, D>,
+    p: &mut Particles<T, D>,
+    active: &[u32],
+) {
+    let gradients: Vec<Gradients<T, D>> = {
+        let (work, derived, positions) = (&p.work, &p.derived, &p.positions);
+        active
+            .par_iter()
+            .map(|&i| {
+                let i = i as usize;
+                let pi = &work[i];
+                let mut g = GradientSum::default();
+                neighbours.gather(positions, i, kernel.support_radius(pi.h), |j, d| {
+                    if j != i {
+                        g.add_neighbour(kernel, (pi, &derived[i]), (&work[j], &derived[j]), &Pair::new(d));
+                    }
+                });
+                g.finish()
+            })
+            .collect()
+    };
+    for (&i, g) in active.iter().zip(gradients) {
+        p.gradients[i as usize] = g;
+    }
+}
+
+/// The density sums of the inactive particles in `set` at their predicted h: for schemes whose
+/// smoothed quantity is not a property of the particle alone (DISPH-type q_i = Σ_j U_j W_ij is
+/// set by the neighbours' energies, and changes by orders of magnitude when a hot neighbour
+/// arrives), the active particles' forces read these instead of a prediction.
+pub fn refresh_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
+    kernel: &K,
+    scheme: &S,
+    neighbours: &Neighbours<T, D>,
+    p: &mut Particles<T, D>,
+    set: &[u32],
+) -> Result<(), DriverError> {
+    let weight = scheme.weight();
+    let results: Vec<Result<Derived<T>, DriverError>> = {
+        let (work, positions, ids) = (&p.work, &p.positions, &p.ids);
+        set.par_iter()
+            .map(|&i| {
+                let i = i as usize;
+                let me = &work[i];
+                let mut sum = DensitySum::default();
+                neighbours.gather(positions, i, kernel.support_radius(me.h), |j, d| {
+                    if j == i {
+                        sum.add_self(kernel, weight.of(me), me);
+                    } else {
+                        sum.add_neighbour(kernel, weight.of(&work[j]), me, &work[j], &Pair::new(d));
+                    }
+                });
+                scheme.finish_density(me, &sum).map_err(|source| DriverError::Scheme { id: ids[i], source })
+            })
+            .collect()
+    };
+    for (&i, r) in set.iter().zip(results) {
+        p.derived[i as usize] = r?;
+    }
+    Ok(())
+}

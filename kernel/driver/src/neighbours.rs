@@ -1,0 +1,171 @@
+//! The neighbour search: a cell grid over all particles, kept across steps while the particles
+//! drift less than a fraction of a cell, and a small grid of the particles whose support is
+//! larger than a cell, rebuilt at every step.
+//!
+//! Pairs are symmetric: (i, j) interact when |r_ij| < max(H_i, H_j). A query from i covers
+//! max(H_i, w) on the main grid (w its cell width): it finds every j within H_i, and every
+//! "small" j (H_j ≤ w) whose support covers i; the "large" ones (H_j > w, e.g. in a rarefied
+//! blast bubble) are found from the small grid of large particles within the largest such
+//! support.
+
+use crate::cells::{CellGrid, SubGrid};
+use crate::domain::Domain;
+use gdisph_kernel::{Real, Vector};
+
+/// When the main grid is rebuilt: once the largest drift since the build exceeds this
+/// fraction of a cell (a query then visits cells within r + drift), or once more than
+/// [`LARGE_FRACTION`] of the particles have outgrown the cells.
+pub const DRIFT_FRACTION: f64 = 0.15;
+
+/// See [`DRIFT_FRACTION`].
+pub const LARGE_FRACTION: f64 = 0.15;
+
+/// The main grid's cells: this factor times the typical support (the 75th percentile), the
+/// density pass's gather radius, so that most queries visit 3^D cells.
+pub const CELL_FACTOR: f64 = 1.25;
+
+/// The neighbour structures of one configuration.
+#[derive(Debug)]
+pub struct Neighbours<T, const D: usize> {
+    grid: CellGrid<T, D>,
+    /// The positions at the build, to bound the drift.
+    built_at: Vec<Vector<T, D>>,
+    /// The largest drift since the build (an upper bound).
+    drift: T,
+    /// The particles with supports larger than a cell, and the largest support among them.
+    large: SubGrid<T, D>,
+    large_reach: T,
+    /// Grid builds so far.
+    pub builds: u64,
+}
+
+impl<T: Real, const D: usize> Neighbours<T, D> {
+    /// The width of cells for these supports.
+    fn width(domain: &Domain<T, D>, supports: &[T]) -> T {
+        let mut s: Vec<T> = supports.to_vec();
+        let q = (s.len() * 3 / 4).min(s.len().saturating_sub(1));
+        let (_, typical, _) =
+            s.select_nth_unstable_by(q, |a, b| a.partial_cmp(b).unwrap_or(core::cmp::Ordering::Equal));
+        (*typical * T::lit(CELL_FACTOR)).min(T::lit(0.5) * domain.smallest_periodic_size())
+    }
+
+    /// Builds the structures for `positions` (wrapped into the box) with support radii
+    /// `supports`; returns them with the permutation into cell order, which the caller applies
+    /// to its arrays (and to `positions` and `supports`) before the first query.
+    pub fn build(domain: &Domain<T, D>, positions: &[Vector<T, D>], supports: &[T]) -> (Self, Vec<u32>) {
+        let width = Self::width(domain, supports);
+        let (grid, order) = CellGrid::build(domain, positions, width);
+        let built_at: Vec<Vector<T, D>> = order.iter().map(|&i| positions[i as usize]).collect();
+        let sorted_supports: Vec<T> = order.iter().map(|&i| supports[i as usize]).collect();
+        let mut n = Self {
+            grid,
+            built_at,
+            drift: T::zero(),
+            large: SubGrid::new(domain, &[], Vec::new(), width),
+            large_reach: T::zero(),
+            builds: 1,
+        };
+        n.refresh_large(&n.built_at.clone(), &sorted_supports);
+        (n, order)
+    }
+
+    /// Whether the structures must be rebuilt for the current positions and supports (the
+    /// drift has been updated by [`update`](Self::update)).
+    pub fn stale(&self, supports: &[T]) -> bool {
+        let w = self.grid.width();
+        let large = supports.iter().filter(|&&h| h > w).count();
+        self.drift > T::lit(DRIFT_FRACTION) * w || large as f64 > LARGE_FRACTION * supports.len() as f64
+    }
+
+    /// Records the particles' current `positions` (in cell order) and rebuilds the grid of
+    /// large particles for the current `supports`.
+    pub fn update(&mut self, positions: &[Vector<T, D>], supports: &[T]) {
+        let mut drift2 = T::zero();
+        for (x, x0) in positions.iter().zip(&self.built_at) {
+            drift2 = drift2.max((*x - *x0).norm2());
+        }
+        self.drift = drift2.sqrt();
+        self.refresh_large(positions, supports);
+    }
+
+    fn refresh_large(&mut self, positions: &[Vector<T, D>], supports: &[T]) {
+        let w = self.grid.width();
+        let members: Vec<u32> = (0..supports.len() as u32).filter(|&j| supports[j as usize] > w).collect();
+        self.large_reach = members.iter().map(|&j| supports[j as usize]).fold(T::zero(), T::max);
+        self.large = SubGrid::new(self.grid.domain(), positions, members, self.large_reach.max(w));
+    }
+
+    /// The largest drift since the build.
+    pub fn drift(&self) -> T {
+        self.drift
+    }
+
+    /// Calls `f(j, r_ij)` for every j (i itself included, with r_ij = 0) within `radius` of
+    /// `positions[i]`.
+    #[inline]
+    pub fn gather(&self, positions: &[Vector<T, D>], i: usize, radius: T, f: impl FnMut(usize, Vector<T, D>)) {
+        self.grid.for_each_within(positions, positions[i], radius, self.drift, f);
+    }
+
+    /// Calls `f(j, r_ij)` once for every j ≠ i with |r_ij| < max(H_i, H_j), `supports` the
+    /// current support radii H.
+    #[inline]
+    pub fn for_each_pair(
+        &self,
+        positions: &[Vector<T, D>],
+        supports: &[T],
+        i: usize,
+        mut f: impl FnMut(usize, Vector<T, D>),
+    ) {
+        let w = self.grid.width();
+        let h_i = supports[i];
+        let h2 = h_i * h_i;
+        self.grid.for_each_within(positions, positions[i], h_i.max(w), self.drift, |j, d| {
+            if j == i {
+                return;
+            }
+            let r2 = d.norm2();
+            let h_j = supports[j];
+            if r2 < h2 || (h_j <= w && r2 < h_j * h_j) {
+                f(j, d);
+            }
+        });
+        if self.large_reach > T::zero() {
+            self.large.for_each_within(positions[i], self.large_reach, |j, d| {
+                let r2 = d.norm2();
+                let h_j = supports[j];
+                if j != i && r2 >= h2 && r2 < h_j * h_j {
+                    f(j, d);
+                }
+            });
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pairs_are_exactly_the_symmetric_brute_force_pairs() {
+        let domain = Domain { lo: Vector::splat(0.0), size: Vector::splat(1.0), periodic: [true; 2] };
+        let n = 400;
+        let positions: Vec<Vector<f64, 2>> =
+            (0..n).map(|k| Vector::new([(k as f64 * 0.618_034).fract(), (k as f64 * 0.414_214).fract()])).collect();
+        // A few particles with much larger supports.
+        let supports: Vec<f64> =
+            (0..n).map(|k| if k % 37 == 0 { 0.3 } else { 0.06 + 0.02 * ((k % 5) as f64) }).collect();
+        let (nb, order) = Neighbours::build(&domain, &positions, &supports);
+        let x: Vec<Vector<f64, 2>> = order.iter().map(|&i| positions[i as usize]).collect();
+        let h: Vec<f64> = order.iter().map(|&i| supports[i as usize]).collect();
+        for i in 0..n {
+            let mut found = Vec::new();
+            nb.for_each_pair(&x, &h, i, |j, _| found.push(j));
+            found.sort();
+            let mut expected: Vec<usize> =
+                (0..n).filter(|&j| j != i && domain.minimum_image(x[i] - x[j]).norm() < h[i].max(h[j])).collect();
+            expected.sort();
+            assert_eq!(found, expected, "particle {i}");
+        }
+    }
+}

@@ -1,0 +1,562 @@
+//! The simulation: kick–drift–kick on the integer time line with individual time bins
+//! (docs/equations.md §7).
+//!
+//! An *event* is a tick at which some particles end their steps (the *active* ones). At each
+//! event every particle is drifted, x ← x + v_half δt, and the others' velocities, energies,
+//! smoothing lengths and densities are predicted to the event ([`Derived::predicted`]); the
+//! active particles then get a density pass, a force pass against their neighbours' current
+//! states, the kicks that end their steps and start the next ones ([`crate::kick`]), new bins
+//! ([`crate::timestep`]) and the limiter's wake-ups. Only active particles are updated, as in
+//! SWIFT: the work per event is the active particles' plus an O(N) drift. With one bin for
+//! everybody (`global_dt`) this is exactly the KDK leapfrog, and momentum and energy are
+//! conserved to round-off (the pair terms are antisymmetric, the kicks total-energy updates).
+//! With individual bins each particle is kicked with its whole force at its own rate.
+//!
+//! The time line is fitted to the run, not to the outputs: outputs are predictions at the
+//! output time and never change the dynamics, so the final state is the same for any number
+//! of outputs.
+
+use crate::config::RunConfig;
+use crate::density::{density_pass, gradient_pass, refresh_pass};
+use crate::domain::Domain;
+use crate::error::DriverError;
+use crate::force::{ForceSum, force_pass};
+use crate::kick::{U_FLOOR, kick};
+use crate::neighbours::Neighbours;
+use crate::state::{Particles, Step};
+use crate::timeline::{Tick, TimeLine};
+use crate::timestep::{bin_at, wanted_dt, woken_end};
+use gdisph_kernel::kernels::Kernel;
+use gdisph_kernel::schemes::{Derived, Particle, Scheme, Weight};
+use gdisph_kernel::{IdealGas, Real, Vector};
+use rayon::prelude::*;
+use std::time::Instant;
+
+/// Work counters, for progress reports and benchmarks.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Counters {
+    /// Events (ticks with active particles), the first evaluation included.
+    pub steps: u64,
+    /// Particle updates: active particles summed over events (each gets one density and one
+    /// force pass), as SWIFT counts them.
+    pub particle_updates: u64,
+    /// Pair force evaluations.
+    pub pair_evaluations: u64,
+    /// Density sums recomputed for inactive neighbours of active particles (DISPH-type
+    /// schemes; see [`crate::density::refresh_pass`]).
+    pub halo_updates: u64,
+    /// Particles whose step was cut short by the limiter.
+    pub wake_ups: u64,
+    /// Kicks whose energy residual was too large to return to u (see [`crate::kick`]).
+    pub energy_corrections_skipped: u64,
+    /// Kicks held at the cooling floor ([`crate::kick::U_FLOOR`]).
+    pub cooling_floor_hits: u64,
+    /// Neighbour-grid builds.
+    pub grid_builds: u64,
+    /// The finest bin used so far.
+    pub finest_bin: u8,
+    /// Wall seconds in the density passes (h solve, sums, gradients).
+    pub seconds_density: f64,
+    /// Wall seconds in the force passes.
+    pub seconds_force: f64,
+    /// Wall seconds in everything else (drift, prediction, grid, kicks, bins).
+    pub seconds_other: f64,
+}
+
+/// Conserved totals of the particle set.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Totals<const D: usize> {
+    /// Σ m.
+    pub mass: f64,
+    /// Σ m v.
+    pub momentum: [f64; D],
+    /// Σ m v²/2.
+    pub kinetic: f64,
+    /// Σ m u.
+    pub internal: f64,
+}
+
+impl<const D: usize> Totals<D> {
+    /// Kinetic plus internal energy.
+    pub fn energy(&self) -> f64 {
+        self.kinetic + self.internal
+    }
+}
+
+/// The particles' state at one time, predicted where they are between active times.
+#[derive(Clone, Debug)]
+pub struct State<T, const D: usize> {
+    /// The time.
+    pub time: f64,
+    /// The particles (positions wrapped into the box).
+    pub particles: Vec<Particle<T, D>>,
+    /// Their density-pass quantities.
+    pub derived: Vec<Derived<T>>,
+    /// Their ids.
+    pub ids: Vec<u64>,
+}
+
+/// A particle simulation with scheme `S` and kernel `K` in dimension `D`, computing in `T`.
+pub struct Simulation<T: Real, const D: usize, K, S> {
+    kernel: K,
+    scheme: S,
+    domain: Domain<T, D>,
+    config: RunConfig,
+    p: Particles<T, D>,
+    neighbours: Neighbours<T, D>,
+    /// γ_K h of every particle (current).
+    supports: Vec<T>,
+    line: TimeLine,
+    /// The last event.
+    now: Tick,
+    /// The smallest u a kick or a prediction may leave.
+    counters: Counters,
+}
+
+impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D, K, S> {
+    /// A simulation of `particles` (with `ids`) from `t_begin` to `t_end`: solves h and the
+    /// density of every particle, evaluates every force, fits the time line to the steps the
+    /// particles ask for and gives them their first half-kicks.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        kernel: K,
+        scheme: S,
+        domain: Domain<T, D>,
+        particles: Vec<Particle<T, D>>,
+        ids: Vec<u64>,
+        t_begin: f64,
+        t_end: f64,
+        config: RunConfig,
+    ) -> Result<Self, DriverError> {
+        validate(&particles, &ids, t_begin, t_end)?;
+        let mut p = Particles::new(particles, ids, scheme.needs_gradients());
+        for (x, w) in p.positions.iter_mut().zip(&mut p.work) {
+            *x = domain.wrap(*x);
+            w.position = *x;
+        }
+        let supports: Vec<T> = p.work.iter().map(|w| kernel.support_radius(w.h)).collect();
+        let (neighbours, order) = Neighbours::build(&domain, &p.positions, &supports);
+        p.permute(&order);
+        let supports = order.iter().map(|&i| supports[i as usize]).collect();
+        for (s, w) in p.steps.iter_mut().zip(&p.work) {
+            *s = Step { v_half: w.velocity, u_half: w.u, u0: w.u, h0: w.h, ..Step::default() };
+        }
+        let mut sim = Self {
+            kernel,
+            scheme,
+            domain,
+            config,
+            p,
+            neighbours,
+            supports,
+            line: TimeLine::new(t_begin, t_end, f64::INFINITY),
+            now: 0,
+            counters: Counters { grid_builds: 1, ..Counters::default() },
+        };
+        let all: Vec<u32> = (0..sim.p.len() as u32).collect();
+        let sums = sim.evaluate(&all)?;
+        let start = Instant::now();
+        let wanted = sim.wanted(&all, &sums);
+        let dt_min = wanted.iter().copied().fold(f64::INFINITY, f64::min);
+        sim.line = TimeLine::new(t_begin, t_end, dt_min);
+        let mut bins = sim.choose_bins(&all, &sums, &wanted)?;
+        if !config.global_dt {
+            // Everybody starts at once: spread the limiter a few rings out so that a fine
+            // region starts wrapped in a smooth transition of bins.
+            for _ in 0..4 {
+                bins = sim.limited(&all, &bins);
+            }
+        }
+        sim.start_steps(&all, &sums, &bins)?;
+        sim.counters.seconds_other += start.elapsed().as_secs_f64();
+        Ok(sim)
+    }
+
+    /// The time of the last event.
+    pub fn time(&self) -> f64 {
+        self.line.time(self.now)
+    }
+
+    /// The end of the run.
+    pub fn t_end(&self) -> f64 {
+        self.line.time(self.line.end())
+    }
+
+    /// The time line.
+    pub fn line(&self) -> &TimeLine {
+        &self.line
+    }
+
+    /// The box.
+    pub fn domain(&self) -> &Domain<T, D> {
+        &self.domain
+    }
+
+    /// Work counters.
+    pub fn counters(&self) -> Counters {
+        self.counters
+    }
+
+    /// The number of particles.
+    pub fn len(&self) -> usize {
+        self.p.len()
+    }
+
+    /// Whether there are no particles (never: a simulation has at least one).
+    pub fn is_empty(&self) -> bool {
+        self.p.is_empty()
+    }
+
+    /// Each particle's current bin, in the arrays' order.
+    pub fn bins(&self) -> impl Iterator<Item = u8> + '_ {
+        self.p.steps.iter().map(|s| s.bin)
+    }
+
+    /// Whether the run has reached its end.
+    pub fn finished(&self) -> bool {
+        self.now >= self.line.end()
+    }
+
+    /// Runs every event up to time `t` (to the end of the run at most), calling `progress`
+    /// after each.
+    pub fn advance_to(&mut self, t: f64, mut progress: impl FnMut(&Self)) -> Result<(), DriverError> {
+        while !self.finished() {
+            let next = self.next_event();
+            if self.line.time(next) > t {
+                break;
+            }
+            self.event(next)?;
+            progress(self);
+        }
+        Ok(())
+    }
+
+    /// The particles at time `t` (between the last event and the next one): positions drifted,
+    /// the rest predicted, nothing changed.
+    pub fn state_at(&self, t: f64) -> State<T, D> {
+        let drift = T::lit(t - self.time());
+        let gas = *self.scheme.gas();
+        let weight = self.scheme.weight();
+        let n = self.p.len();
+        let mut particles = Vec::with_capacity(n);
+        let mut derived = Vec::with_capacity(n);
+        for k in 0..n {
+            let step = &self.p.steps[k];
+            let tau = T::lit(t - self.line.time(step.t0));
+            let (w, d) = predict::<T, D>(step, &self.p.work[k], &self.p.fresh[k], tau, &gas, weight);
+            let x = self.domain.wrap(self.p.positions[k] + step.v_half * drift);
+            particles.push(Particle { position: x, ..w });
+            derived.push(d);
+        }
+        State { time: t, particles, derived, ids: self.p.ids.clone() }
+    }
+
+    /// Mass, momentum and energy totals at time `t`, summed in f64 in the arrays' order.
+    pub fn totals_at(&self, t: f64) -> Totals<D> {
+        totals(&self.state_at(t).particles)
+    }
+
+    fn next_event(&self) -> Tick {
+        self.p.steps.par_iter().map(|s| s.t1).min().unwrap_or(self.line.end()).max(self.now + 1).min(self.line.end())
+    }
+
+    /// One event at tick `next`.
+    fn event(&mut self, next: Tick) -> Result<(), DriverError> {
+        let start = Instant::now();
+        let dt = T::lit(self.line.interval(self.now, next));
+        self.now = next;
+        let now_time = self.line.time(next);
+        // Drift and predict everybody.
+        let gas = *self.scheme.gas();
+        let weight = self.scheme.weight();
+        {
+            let line = &self.line;
+            let Particles { positions, work, derived, fresh, steps, .. } = &mut self.p;
+            positions
+                .par_iter_mut()
+                .zip(work.par_iter_mut())
+                .zip(derived.par_iter_mut())
+                .zip(fresh.par_iter().zip(steps.par_iter()))
+                .for_each(|(((x, w), d), (fresh, step))| {
+                    let tau = T::lit(now_time - line.time(step.t0));
+                    let (predicted, pd) = predict::<T, D>(step, w, fresh, tau, &gas, weight);
+                    *x += step.v_half * dt;
+                    *w = Particle { position: *x, ..predicted };
+                    *d = pd;
+                });
+        }
+        for (s, w) in self.supports.iter_mut().zip(&self.p.work) {
+            *s = self.kernel.support_radius(w.h);
+        }
+        self.neighbours.update(&self.p.positions, &self.supports);
+        if self.neighbours.stale(&self.supports) {
+            self.rebuild_grid();
+        }
+        let active: Vec<u32> = (0..self.p.len() as u32).filter(|&k| self.p.steps[k as usize].t1 == next).collect();
+        self.counters.seconds_other += start.elapsed().as_secs_f64();
+        if self.scheme.weight() == Weight::InternalEnergy && !self.config.global_dt {
+            self.refresh_halo(&active)?;
+        }
+        let sums = self.evaluate(&active)?;
+        let start = Instant::now();
+        let wanted = self.wanted(&active, &sums);
+        let bins = self.choose_bins(&active, &sums, &wanted)?;
+        self.start_steps(&active, &sums, &bins)?;
+        if !self.config.global_dt {
+            self.wake_neighbours(&active, &sums);
+        }
+        self.counters.seconds_other += start.elapsed().as_secs_f64();
+        Ok(())
+    }
+
+    /// Recomputes the density sums of the inactive neighbours of `active` (see
+    /// [`refresh_pass`]).
+    fn refresh_halo(&mut self, active: &[u32]) -> Result<(), DriverError> {
+        let start = Instant::now();
+        let mut mark = vec![false; self.p.len()];
+        for &i in active {
+            mark[i as usize] = true;
+        }
+        let found: Vec<Vec<u32>> = active
+            .par_iter()
+            .map(|&i| {
+                let mut v = Vec::new();
+                self.neighbours.for_each_pair(&self.p.positions, &self.supports, i as usize, |j, _| {
+                    if !mark[j] {
+                        v.push(j as u32);
+                    }
+                });
+                v
+            })
+            .collect();
+        let mut halo = Vec::new();
+        for v in found {
+            for j in v {
+                if !mark[j as usize] {
+                    mark[j as usize] = true;
+                    halo.push(j);
+                }
+            }
+        }
+        halo.sort_unstable();
+        refresh_pass(&self.kernel, &self.scheme, &self.neighbours, &mut self.p, &halo)?;
+        self.counters.halo_updates += halo.len() as u64;
+        self.counters.seconds_density += start.elapsed().as_secs_f64();
+        Ok(())
+    }
+
+    fn rebuild_grid(&mut self) {
+        for (x, w) in self.p.positions.iter_mut().zip(&mut self.p.work) {
+            *x = self.domain.wrap(*x);
+            w.position = *x;
+        }
+        let (neighbours, order) = Neighbours::build(&self.domain, &self.p.positions, &self.supports);
+        self.p.permute(&order);
+        self.supports = order.iter().map(|&i| self.supports[i as usize]).collect();
+        self.neighbours = neighbours;
+        self.counters.grid_builds += 1;
+    }
+
+    /// The density and force passes of `active`.
+    fn evaluate(&mut self, active: &[u32]) -> Result<Vec<ForceSum<T, D>>, DriverError> {
+        let start = Instant::now();
+        density_pass(
+            &self.kernel,
+            &self.scheme,
+            &self.config.smoothing,
+            &self.domain,
+            &self.neighbours,
+            &mut self.p,
+            active,
+        )?;
+        for &i in active {
+            let i = i as usize;
+            self.supports[i] = self.kernel.support_radius(self.p.work[i].h);
+        }
+        // Solved supports may have outgrown the cells.
+        self.neighbours.update(&self.p.positions, &self.supports);
+        if self.scheme.needs_gradients() {
+            gradient_pass(&self.kernel, &self.neighbours, &mut self.p, active);
+        }
+        let middle = Instant::now();
+        self.counters.seconds_density += (middle - start).as_secs_f64();
+        let sums = force_pass(&self.kernel, &self.scheme, &self.neighbours, &self.p, &self.supports, active)?;
+        self.counters.seconds_force += middle.elapsed().as_secs_f64();
+        self.counters.steps += 1;
+        self.counters.particle_updates += active.len() as u64;
+        self.counters.pair_evaluations += sums.iter().map(|s| s.pairs).sum::<u64>();
+        Ok(sums)
+    }
+
+    fn wanted(&self, active: &[u32], sums: &[ForceSum<T, D>]) -> Vec<f64> {
+        active
+            .par_iter()
+            .zip(sums)
+            .map(|(&i, s)| {
+                let (w, d) = (&self.p.work[i as usize], &self.p.derived[i as usize]);
+                wanted_dt(&self.config, w.h, d.sound_speed, w.u, &s.force)
+            })
+            .collect()
+    }
+
+    /// The next bins of `active`, from the steps they ask for.
+    fn choose_bins(&self, active: &[u32], sums: &[ForceSum<T, D>], wanted: &[f64]) -> Result<Vec<u8>, DriverError> {
+        let mut bins = Vec::with_capacity(active.len());
+        for ((&i, s), &dt) in active.iter().zip(sums).zip(wanted) {
+            let neighbour = if self.config.global_dt { 0 } else { s.finest_neighbour };
+            match bin_at(&self.line, &self.config, dt, self.now, neighbour) {
+                Some(b) => bins.push(b),
+                None => {
+                    return Err(DriverError::TimeStepTooSmall { id: self.p.ids[i as usize], dt, time: self.time() });
+                }
+            }
+        }
+        if self.config.global_dt {
+            let b = bins.iter().copied().max().unwrap_or(0);
+            bins.iter_mut().for_each(|x| *x = b);
+        }
+        Ok(bins)
+    }
+
+    /// One ring of the limiter over everybody (the start of the run).
+    fn limited(&self, all: &[u32], bins: &[u8]) -> Vec<u8> {
+        all.par_iter()
+            .map(|&i| {
+                let mut finest = bins[i as usize];
+                self.neighbours.for_each_pair(&self.p.positions, &self.supports, i as usize, |j, _| {
+                    finest = finest.max(bins[j].saturating_sub(self.config.max_bin_gap));
+                });
+                finest
+            })
+            .collect()
+    }
+
+    /// Ends the steps of `active` at now and starts their next ones in `bins`.
+    fn start_steps(&mut self, active: &[u32], sums: &[ForceSum<T, D>], bins: &[u8]) -> Result<(), DriverError> {
+        let now = self.now;
+        let end = self.line.end();
+        for ((&i, s), &b) in active.iter().zip(sums).zip(bins) {
+            let i = i as usize;
+            let step = &mut self.p.steps[i];
+            let tau = T::lit(self.line.interval(step.t0, now));
+            let t1 = if now >= end { end } else { self.line.step_end(now, b) };
+            let next_kick = T::lit(0.5 * self.line.interval(now, t1));
+            let out = kick(step, &mut self.p.work[i], &s.force, tau, next_kick);
+            step.t0 = now;
+            step.t1 = t1;
+            step.bin = b;
+            self.p.fresh[i] = self.p.derived[i];
+            self.counters.finest_bin = self.counters.finest_bin.max(b);
+            self.counters.energy_corrections_skipped += out.correction_skipped as u64;
+            self.counters.cooling_floor_hits += out.floor_hit as u64;
+            if out.unphysical {
+                return Err(DriverError::Unphysical {
+                    id: self.p.ids[i],
+                    time: self.time(),
+                    u: self.p.work[i].u.as_f64(),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// The limiter's wake-ups: every neighbour of an active particle more than the allowed
+    /// gap coarser has its step cut at the next tick of the allowed bin.
+    fn wake_neighbours(&mut self, active: &[u32], sums: &[ForceSum<T, D>]) {
+        let gap = self.config.max_bin_gap;
+        let proposals: Vec<(usize, u8)> = active
+            .par_iter()
+            .zip(sums)
+            .filter(|(i, s)| self.p.steps[**i as usize].bin.saturating_sub(gap) > s.coarsest_neighbour)
+            .flat_map_iter(|(&i, _)| {
+                let want = self.p.steps[i as usize].bin.saturating_sub(gap);
+                let mut v = Vec::new();
+                self.neighbours.for_each_pair(&self.p.positions, &self.supports, i as usize, |j, _| {
+                    if self.p.steps[j].bin < want {
+                        v.push((j, want));
+                    }
+                });
+                v
+            })
+            .collect();
+        for (j, want) in proposals {
+            let step = &mut self.p.steps[j];
+            if step.bin < want && step.t1 > self.now {
+                let t1 = woken_end(&self.line, self.now, want, step.t1);
+                if t1 < step.t1 {
+                    step.t1 = t1;
+                    self.counters.wake_ups += 1;
+                }
+                step.bin = want;
+            }
+        }
+    }
+}
+
+/// A particle's velocity, u, h and derived quantities predicted a time `tau` after its step
+/// started (docs/equations.md §7.5): v and u from their rates at t0, the densities and h from
+/// ∇·v at t0 ([`Derived::predicted`]).
+#[inline]
+fn predict<T: Real, const D: usize>(
+    s: &Step<T, D>,
+    w: &Particle<T, D>,
+    fresh: &Derived<T>,
+    tau: T,
+    gas: &IdealGas<T>,
+    weight: Weight,
+) -> (Particle<T, D>, Derived<T>) {
+    if tau == T::zero() {
+        return (Particle { velocity: s.v_half - s.a * s.kick, u: s.u0, h: s.h0, ..*w }, *fresh);
+    }
+    let velocity = s.v_half + s.a * (tau - s.kick);
+    let u = (s.u_half + s.du * (tau - s.kick)).max(T::lit(U_FLOOR) * s.u0);
+    let g = (-fresh.div_v * tau).exp();
+    let h = s.h0 * (fresh.div_v * tau / T::from_count(D)).exp();
+    (Particle { velocity, u, h, ..*w }, fresh.predicted(gas, weight, g, s.u0, u))
+}
+
+fn validate<T: Real, const D: usize>(
+    particles: &[Particle<T, D>],
+    ids: &[u64],
+    t_begin: f64,
+    t_end: f64,
+) -> Result<(), DriverError> {
+    if particles.is_empty() || particles.len() != ids.len() || particles.len() > u32::MAX as usize {
+        return Err(DriverError::InvalidInitialConditions("the particle set is empty or its ids do not match".into()));
+    }
+    if !(t_begin.is_finite() && t_end.is_finite() && t_end > t_begin) {
+        return Err(DriverError::InvalidInitialConditions(format!("the run [{t_begin}, {t_end}] is empty")));
+    }
+    for (p, id) in particles.iter().zip(ids) {
+        let ok = p.position.is_finite()
+            && p.velocity.is_finite()
+            && p.mass > T::zero()
+            && p.mass.is_finite()
+            && p.u >= T::zero()
+            && p.u.is_finite()
+            && p.h > T::zero()
+            && p.h.is_finite();
+        if !ok {
+            return Err(DriverError::InvalidInitialConditions(format!(
+                "particle {id} has a non-finite or non-positive mass, internal energy, h, position or velocity"
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Mass, momentum and energy totals of `particles`, summed in f64 in their order.
+pub fn totals<T: Real, const D: usize>(particles: &[Particle<T, D>]) -> Totals<D> {
+    let mut t = Totals { mass: 0.0, momentum: [0.0; D], kinetic: 0.0, internal: 0.0 };
+    for p in particles {
+        let m = p.mass.as_f64();
+        let v: Vector<f64, D> = p.velocity.cast();
+        t.mass += m;
+        for k in 0..D {
+            t.momentum[k] += m * v[k];
+        }
+        t.kinetic += 0.5 * m * v.norm2();
+        t.internal += m * p.u.as_f64();
+    }
+    t
+}

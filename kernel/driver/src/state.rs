@@ -1,0 +1,113 @@
+//! The particle arrays: what the density and force passes read (current positions, predicted
+//! velocities and energies, the density-pass results) and what the integrator carries between
+//! a particle's active times.
+
+use crate::timeline::Tick;
+use gdisph_kernel::schemes::{Derived, Gradients, Particle};
+use gdisph_kernel::{Real, Vector};
+
+/// What the integrator carries for one particle over its current step [t0, t1]
+/// (docs/equations.md §7.2).
+#[derive(Clone, Copy, Debug)]
+pub struct Step<T, const D: usize> {
+    /// The drift velocity: v(t0) plus the first half-kick, v(t0) + a·`kick`.
+    pub v_half: Vector<T, D>,
+    /// u(t0) plus the first half-kick.
+    pub u_half: T,
+    /// dv/dt at t0.
+    pub a: Vector<T, D>,
+    /// du/dt at t0.
+    pub du: T,
+    /// The length of the first half-kick (half the step planned at t0).
+    pub kick: T,
+    /// u(t0), the base of the energy-weight prediction.
+    pub u0: T,
+    /// h at t0, the base of the smoothing-length prediction.
+    pub h0: T,
+    /// Where the step started.
+    pub t0: Tick,
+    /// Where it ends: the particle is active there (earlier than planned after a wake-up).
+    pub t1: Tick,
+    /// The step's bin.
+    pub bin: u8,
+}
+
+impl<T: Real, const D: usize> Default for Step<T, D> {
+    fn default() -> Self {
+        Self {
+            v_half: Vector::zero(),
+            u_half: T::zero(),
+            a: Vector::zero(),
+            du: T::zero(),
+            kick: T::zero(),
+            u0: T::zero(),
+            h0: T::zero(),
+            t0: 0,
+            t1: 0,
+            bin: 0,
+        }
+    }
+}
+
+/// All particle arrays, in one order (the cell order of the last neighbour-grid build).
+#[derive(Clone, Debug)]
+pub struct Particles<T, const D: usize> {
+    /// The positions, drifted to now (a copy of `work`'s, contiguous for the neighbour
+    /// search); between two grid builds they may leave the periodic box by up to the drift.
+    pub positions: Vec<Vector<T, D>>,
+    /// What the passes read: positions drifted to now, velocities and u predicted to now,
+    /// h solved (active) or predicted (inactive).
+    pub work: Vec<Particle<T, D>>,
+    /// The density-pass results, fresh (active) or predicted (inactive).
+    pub derived: Vec<Derived<T>>,
+    /// The density-pass results at each particle's t0, the base of the predictions.
+    pub fresh: Vec<Derived<T>>,
+    /// ∇ρ, ∇P, ∇v at each particle's last active time (second-order schemes only).
+    pub gradients: Vec<Gradients<T, D>>,
+    /// The integrator's state.
+    pub steps: Vec<Step<T, D>>,
+    /// Particle ids.
+    pub ids: Vec<u64>,
+}
+
+impl<T: Real, const D: usize> Particles<T, D> {
+    /// The arrays of `particles` (with `ids`), everything else zero.
+    pub fn new(particles: Vec<Particle<T, D>>, ids: Vec<u64>, gradients: bool) -> Self {
+        let n = particles.len();
+        Self {
+            positions: particles.iter().map(|p| p.position).collect(),
+            work: particles,
+            derived: vec![Derived::default(); n],
+            fresh: vec![Derived::default(); n],
+            gradients: if gradients { vec![Gradients::default(); n] } else { Vec::new() },
+            steps: vec![Step::default(); n],
+            ids,
+        }
+    }
+
+    /// The number of particles.
+    pub fn len(&self) -> usize {
+        self.work.len()
+    }
+
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.work.is_empty()
+    }
+
+    /// Reorders every array so that the k-th particle is the `order[k]`-th one.
+    pub fn permute(&mut self, order: &[u32]) {
+        fn apply<X: Copy>(v: &mut Vec<X>, order: &[u32]) {
+            if !v.is_empty() {
+                *v = order.iter().map(|&i| v[i as usize]).collect();
+            }
+        }
+        apply(&mut self.positions, order);
+        apply(&mut self.work, order);
+        apply(&mut self.derived, order);
+        apply(&mut self.fresh, order);
+        apply(&mut self.gradients, order);
+        apply(&mut self.steps, order);
+        apply(&mut self.ids, order);
+    }
+}
