@@ -1,6 +1,11 @@
+//! Tests of the Sedov solution: published α values and profiles, the Euler equations, the energy
+//! in physical space, the special γ, the origin and vacuum edge, and invalid input.
+
+use super::curve::Coefficients;
 use super::reference::{KAMM_TIMMES_GAMMA_1_4, XI0_SPHERICAL_GAMMA_5_3};
 use super::*;
 use crate::exact::quadrature::{Tolerance, integrate};
+use std::f64::consts::PI;
 
 fn sedov(gamma: f64, dim: usize) -> Sedov {
     Sedov::new(SedovParams { gamma, dim, ..SedovParams::default() }).unwrap()
