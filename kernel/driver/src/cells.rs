@@ -121,17 +121,20 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
         let mut spans_box = false;
         for k in 0..D {
             let n = self.cells[k] as i64;
-            let c = self.coordinate(x_i, k) as i64;
-            let m = (reach * self.inv_width[k]).ceil().as_f64().min(n as f64) as i64;
+            // The cells that [x_i − reach, x_i + reach] overlaps: 2 or 3 per direction for a
+            // reach of about one cell, not the 5 of a symmetric count around x_i's cell.
+            let t = ((x_i[k] - self.lo[k]) * self.inv_width[k]).as_f64();
+            let r = (reach * self.inv_width[k]).as_f64();
+            let (a, b) = ((t - r).floor(), (t + r).floor());
             let (lo, hi) = if self.domain.periodic[k] {
-                if 2 * m + 1 >= n || reach + reach >= self.domain.size[k] {
+                if b - a + 1.0 >= n as f64 || reach + reach >= self.domain.size[k] {
                     spans_box = true;
                     (0, n - 1)
                 } else {
-                    (c - m, c + m)
+                    (a as i64, b as i64)
                 }
             } else {
-                ((c - m).max(0), (c + m).min(n - 1))
+                (a.clamp(0.0, (n - 1) as f64) as i64, b.clamp(0.0, (n - 1) as f64) as i64)
             };
             first[k] = lo;
             span[k] = (hi - lo + 1) as usize;

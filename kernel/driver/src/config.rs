@@ -10,8 +10,10 @@ use crate::smoothing::SmoothingLength;
 pub struct Defaults;
 
 impl Defaults {
-    /// C_CFL in dt ≤ C_CFL h/v_sig (h = H/γ_K, H the support radius).
-    pub const COURANT: f64 = 0.3;
+    /// C_CFL in dt ≤ C_CFL h/v_sig (h = H/γ_K, H the support radius): 0.4 is SWIFT's
+    /// default C = 0.1 in its Δt = 2 C H/v_sig for the cubic spline (γ_K = 2 here). Sod's L1 is
+    /// the same at 0.1 (docs/results.md, "Defaults").
+    pub const COURANT: f64 = 0.4;
     /// C_a in dt ≤ C_a √(h/|a|).
     pub const FORCE_FACTOR: f64 = 0.3;
     /// C_u in dt ≤ C_u u/|du/dt| while a particle cools.
@@ -19,7 +21,7 @@ impl Defaults {
     /// η in h = η (m/ρ)^{1/D}.
     pub const ETA: f64 = 1.2;
     /// The relative tolerance of the smoothing-length solve.
-    pub const H_TOLERANCE: f64 = 1e-6;
+    pub const H_TOLERANCE: f64 = 1e-4;
     /// The smoothing-length solve's iteration cap.
     pub const H_MAX_ITERATIONS: u32 = 50;
     /// The neighbour limiter: no particle steps more than 2^MAX_BIN_GAP times longer than a

@@ -2,7 +2,6 @@
 //! and the scheme's finish (docs/equations.md §4), then, for schemes that reconstruct, the
 //! gradient pass.
 
-use crate::domain::Domain;
 use crate::error::DriverError;
 use crate::neighbours::Neighbours;
 use crate::smoothing::{SmoothingLength, Solved};
@@ -19,20 +18,35 @@ const GATHER_FACTOR: f64 = 1.25;
 /// A worker's reused buffers: the candidate neighbours (index, r_ij, r) and their (m_j, r).
 type Buffers<T, const D: usize> = (Vec<(usize, Vector<T, D>, T)>, Vec<(T, T)>);
 
+/// What [`density_pass`] should collect besides h and the sums: the inactive pair partners of
+/// the active particles, for [`refresh_pass`].
+#[derive(Clone, Copy)]
+pub struct HaloQuery<'a, T> {
+    /// The current support radii H of every particle.
+    pub supports: &'a [T],
+    /// Which particles are active.
+    pub active: &'a [bool],
+}
+
 /// Solves h and the density sums of every particle in `active` from the current positions,
-/// velocities and energies, and writes h and the derived quantities.
+/// velocities and energies, and writes h and the derived quantities. With `halo`, also
+/// returns the inactive particles j that pair with an active i (|r_ij| < max(H_i, H_j), H_i
+/// the solved support), sorted: the walk the h solve makes anyway serves the halo too (its
+/// gather radius then covers the small-support threshold, and the few larger supports are
+/// looked up in their own grid).
 pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
     kernel: &K,
     scheme: &S,
     smoothing: &SmoothingLength,
-    domain: &Domain<T, D>,
     neighbours: &Neighbours<T, D>,
     p: &mut Particles<T, D>,
     active: &[u32],
-) -> Result<(), DriverError> {
-    let limit = T::lit(0.5 * 0.999_999) * domain.smallest_periodic_size();
+    halo: Option<HaloQuery<'_, T>>,
+) -> Result<Vec<u32>, DriverError> {
+    let limit = T::lit(0.5 * 0.999_999) * neighbours.domain().smallest_periodic_size();
     let weight = scheme.weight();
-    let results: Vec<Result<(T, Derived<T>), DriverError>> = {
+    type Solved3<T> = (T, Derived<T>, Vec<u32>);
+    let results: Vec<Result<Solved3<T>, DriverError>> = {
         let (work, positions, ids) = (&p.work, &p.positions, &p.ids);
         active
             .par_iter()
@@ -42,6 +56,10 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
                     let i = i as usize;
                     let pi = &work[i];
                     let mut reach = (kernel.support_radius(pi.h) * T::lit(GATHER_FACTOR)).min(limit);
+                    if halo.is_some() {
+                        // Also every small neighbour whose own support reaches i.
+                        reach = reach.max(neighbours.small_reach()).min(limit);
+                    }
                     let h = loop {
                         candidates.clear();
                         neighbours.gather(positions, i, reach, |j, d| candidates.push((j, d, d.norm())));
@@ -70,6 +88,22 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
                         }
                     };
                     let me = Particle { h, ..*pi };
+                    let mut partners = Vec::new();
+                    if let Some(q) = halo {
+                        let support = kernel.support_radius(h);
+                        partners.extend(
+                            candidates
+                                .iter()
+                                .filter(|&&(j, _, r)| !q.active[j] && (r < support || r < q.supports[j]))
+                                .map(|&(j, _, _)| j as u32),
+                        );
+                        // The large ones beyond the gather radius.
+                        neighbours.for_each_large_reaching(positions, q.supports, i, reach, |j| {
+                            if !q.active[j] {
+                                partners.push(j as u32);
+                            }
+                        });
+                    }
                     let mut sum = DensitySum::default();
                     for &(j, d, r) in candidates.iter() {
                         if j == i {
@@ -80,19 +114,28 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
                     }
                     scheme
                         .finish_density(&me, &sum)
-                        .map(|d| (h, d))
+                        .map(|d| (h, d, partners))
                         .map_err(|source| DriverError::Scheme { id: ids[i], source })
                 },
             )
             .collect()
     };
+    let mut halo_set = Vec::new();
+    let mut seen = vec![false; if halo.is_some() { p.len() } else { 0 }];
     for (&i, r) in active.iter().zip(results) {
-        let (h, d) = r?;
+        let (h, d, partners) = r?;
         let i = i as usize;
         p.work[i].h = h;
         p.derived[i] = d;
+        for j in partners {
+            if !seen[j as usize] {
+                seen[j as usize] = true;
+                halo_set.push(j);
+            }
+        }
     }
-    Ok(())
+    halo_set.sort_unstable();
+    Ok(halo_set)
 }
 
 /// The gradients ∇ρ, ∇P, ∇v of every particle in `active`, from its neighbours' current

@@ -95,6 +95,11 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
         self.large = SubGrid::new(self.grid.domain(), positions, members, self.large_reach.max(w));
     }
 
+    /// The box.
+    pub fn domain(&self) -> &Domain<T, D> {
+        self.grid.domain()
+    }
+
     /// The largest drift since the build.
     pub fn drift(&self) -> T {
         self.drift
@@ -105,6 +110,35 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
     #[inline]
     pub fn gather(&self, positions: &[Vector<T, D>], i: usize, radius: T, f: impl FnMut(usize, Vector<T, D>)) {
         self.grid.for_each_within(positions, positions[i], radius, self.drift, f);
+    }
+
+    /// The radius a query must cover to find every j whose support (at most the small-support
+    /// threshold, the main grid's cell width) reaches i; larger ones are listed by
+    /// [`for_each_large_reaching`](Self::for_each_large_reaching).
+    pub fn small_reach(&self) -> T {
+        self.grid.width()
+    }
+
+    /// Calls `f(j)` for every "large" j ≠ i (support above [`small_reach`](Self::small_reach))
+    /// whose support reaches i, |r_ij| < H_j, and that lies beyond `h_i`.
+    #[inline]
+    pub fn for_each_large_reaching(
+        &self,
+        positions: &[Vector<T, D>],
+        supports: &[T],
+        i: usize,
+        h_i: T,
+        mut f: impl FnMut(usize),
+    ) {
+        if self.large_reach > T::zero() {
+            let h2 = h_i * h_i;
+            self.large.for_each_within(positions[i], self.large_reach, |j, d| {
+                let r2 = d.norm2();
+                if j != i && r2 >= h2 && r2 < supports[j] * supports[j] {
+                    f(j);
+                }
+            });
+        }
     }
 
     /// Calls `f(j, r_ij)` once for every j ≠ i with |r_ij| < max(H_i, H_j), `supports` the

@@ -17,7 +17,7 @@
 //! of outputs.
 
 use crate::config::RunConfig;
-use crate::density::{density_pass, gradient_pass, refresh_pass};
+use crate::density::{HaloQuery, density_pass, gradient_pass, refresh_pass};
 use crate::domain::Domain;
 use crate::error::DriverError;
 use crate::force::{ForceSum, force_pass};
@@ -294,9 +294,6 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         }
         let active: Vec<u32> = (0..self.p.len() as u32).filter(|&k| self.p.steps[k as usize].t1 == next).collect();
         self.counters.seconds_other += start.elapsed().as_secs_f64();
-        if self.scheme.weight() == Weight::InternalEnergy && !self.config.global_dt {
-            self.refresh_halo(&active)?;
-        }
         let sums = self.evaluate(&active)?;
         let start = Instant::now();
         let wanted = self.wanted(&active, &sums);
@@ -306,42 +303,6 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
             self.wake_neighbours(&active, &sums);
         }
         self.counters.seconds_other += start.elapsed().as_secs_f64();
-        Ok(())
-    }
-
-    /// Recomputes the density sums of the inactive neighbours of `active` (see
-    /// [`refresh_pass`]).
-    fn refresh_halo(&mut self, active: &[u32]) -> Result<(), DriverError> {
-        let start = Instant::now();
-        let mut mark = vec![false; self.p.len()];
-        for &i in active {
-            mark[i as usize] = true;
-        }
-        let found: Vec<Vec<u32>> = active
-            .par_iter()
-            .map(|&i| {
-                let mut v = Vec::new();
-                self.neighbours.for_each_pair(&self.p.positions, &self.supports, i as usize, |j, _| {
-                    if !mark[j] {
-                        v.push(j as u32);
-                    }
-                });
-                v
-            })
-            .collect();
-        let mut halo = Vec::new();
-        for v in found {
-            for j in v {
-                if !mark[j as usize] {
-                    mark[j as usize] = true;
-                    halo.push(j);
-                }
-            }
-        }
-        halo.sort_unstable();
-        refresh_pass(&self.kernel, &self.scheme, &self.neighbours, &mut self.p, &halo)?;
-        self.counters.halo_updates += halo.len() as u64;
-        self.counters.seconds_density += start.elapsed().as_secs_f64();
         Ok(())
     }
 
@@ -360,15 +321,30 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
     /// The density and force passes of `active`.
     fn evaluate(&mut self, active: &[u32]) -> Result<Vec<ForceSum<T, D>>, DriverError> {
         let start = Instant::now();
-        density_pass(
+        // DISPH-type schemes in time bins: the inactive partners' q_j is set by their
+        // neighbours' energies, which a prediction does not follow (a hot neighbour arriving),
+        // so their sums are recomputed (`refresh_pass`) before the active particles' forces.
+        let refresh = self.scheme.weight() == Weight::InternalEnergy && !self.config.global_dt;
+        let mark = if refresh {
+            let mut m = vec![false; self.p.len()];
+            active.iter().for_each(|&i| m[i as usize] = true);
+            m
+        } else {
+            Vec::new()
+        };
+        let halo = density_pass(
             &self.kernel,
             &self.scheme,
             &self.config.smoothing,
-            &self.domain,
             &self.neighbours,
             &mut self.p,
             active,
+            refresh.then_some(HaloQuery { supports: &self.supports, active: &mark }),
         )?;
+        if !halo.is_empty() {
+            refresh_pass(&self.kernel, &self.scheme, &self.neighbours, &mut self.p, &halo)?;
+            self.counters.halo_updates += halo.len() as u64;
+        }
         for &i in active {
             let i = i as usize;
             self.supports[i] = self.kernel.support_radius(self.p.work[i].h);

@@ -85,7 +85,7 @@ pub struct SchemeOptions {
     pub balsara_viscosity: bool,
     /// α_u of the conductivity (SSPH+AC). Default 1.
     pub alpha_u: f64,
-    /// The pair Riemann solver (GSPH, GDISPH). Default [`SolverKind::Anrs`] (see [`Gdisph`]).
+    /// The pair Riemann solver (GSPH, GDISPH). Default [`SolverKind::Pvrs`] (see [`Gdisph`]).
     pub solver: SolverKind,
     /// Second-order (reconstructed) Riemann states. Default off.
     pub second_order: bool,
@@ -101,7 +101,7 @@ impl SchemeOptions {
         beta_av: 2.0,
         balsara_viscosity: false,
         alpha_u: 1.0,
-        solver: SolverKind::Anrs,
+        solver: SolverKind::Pvrs,
         second_order: false,
         beta: None,
     };

@@ -27,11 +27,14 @@ pub enum PressureSwitch<T> {
 /// (Yuasa & Mori 2023 eq. 16). There is no viscosity parameter: the Riemann solver supplies the
 /// dissipation. The Riemann states use ρ_i = m_i q_i/U_i, P_i = (γ − 1) q_i and c_i.
 ///
-/// The default solver type is [`Anrs`](crate::riemann::Anrs), Toro's adaptive noniterative
-/// solver: in the smooth flow that most pairs see it is the PVRS linearisation (a handful of
-/// flops, exact to second order in the jump), and it switches to the two-rarefaction or
-/// two-shock approximations across strong waves, within a few percent of the exact p* with no
-/// iteration (measured in the closing benchmarks against [`Exact`](crate::riemann::Exact)).
+/// The default solver type is [`Pvrs`](crate::riemann::Pvrs), Toro's primitive-variable
+/// linearisation: a handful of flops, exact to second order in the jump, and chosen by
+/// measurement (docs/results.md, "Defaults"). Across the strong cold/hot pairs of a blast wave it
+/// gives a lower p* than the exact solver, and that is what keeps the pre-shock gas cold: with
+/// the exact p* (or ANRS, which switches to the two-shock approximation there) the energy
+/// equation heats the ambient particles within a kernel of the shock before it arrives (3D
+/// Sedov at 32³: 1800 particles denser than 1.2 ρ0 beyond 1.1 r_s with ANRS, 3600 exact, 220
+/// PVRS), while Sod and the strong shock tube are as accurate or better.
 ///
 /// ```
 /// use gdisph_kernel::IdealGas;
@@ -40,7 +43,7 @@ pub enum PressureSwitch<T> {
 /// assert_eq!(s.switch, PressureSwitch::Off);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Gdisph<T, S = crate::riemann::Anrs> {
+pub struct Gdisph<T, S = crate::riemann::Pvrs> {
     /// The gas.
     pub gas: IdealGas<T>,
     /// The Riemann solver.
