@@ -1,7 +1,8 @@
 //! `gdisph bench run`: the reference driver's speed on the 3D Sedov blast.
 //!
-//! For each size n (n³ particles) and thread count, runs `sedov --dim 3 --n n` with the given
-//! scheme and kernel (default GDISPH, Wendland C2) from t = 0 to `--t-end`, and reports the
+//! For each size n (n³ particles), precision and thread count, runs `sedov --dim 3 --n n` with
+//! the given scheme (default GDISPH) and the run's defaults (kernel, solver, C_CFL) from t = 0
+//! to `--t-end` (default 0.05, SWIFT's Sedov example's end time), and reports the
 //! particle-steps per second (particles kicked as the finer particle of their pairs, summed over
 //! the kicks, per second of wall time: N × steps for a global step), the pair evaluations per
 //! second, the time split (density, force, other) and the peak heap per particle (the most
@@ -32,12 +33,15 @@ pub struct BenchRunArgs {
     /// The scheme.
     #[arg(long, default_value = "gdisph")]
     pub scheme: String,
-    /// The kernel.
-    #[arg(long, default_value = "wendland-c2")]
-    pub kernel: String,
-    /// Simulated time of each run (the blast's first, busiest phase).
-    #[arg(long, value_parser = args::positive, default_value_t = 0.005)]
+    /// The kernel (default: the scheme's, as `gdisph run` chooses it).
+    #[arg(long)]
+    pub kernel: Option<String>,
+    /// Simulated time of each run.
+    #[arg(long, value_parser = args::positive, default_value_t = 0.05)]
     pub t_end: f64,
+    /// The float types, a comma-separated list (f32, f64).
+    #[arg(long, value_delimiter = ',', value_parser = args::named::<args::Precision>, default_value = "f64")]
+    pub precision: Vec<args::Precision>,
     /// One time step for all particles.
     #[arg(long)]
     pub global_dt: bool,
@@ -50,6 +54,7 @@ pub struct BenchRunArgs {
 struct Row {
     n: usize,
     particles: usize,
+    precision: String,
     threads: usize,
     steps: u64,
     wall_seconds: f64,
@@ -68,14 +73,18 @@ pub fn run(a: &BenchRunArgs, out: &mut dyn Write) -> Result<(), CliError> {
         return Err(CliError::input("--sizes and --threads need positive values (sizes at least 2)"));
     }
     let scheme = args::named::<SchemeKind>(&a.scheme).map_err(|e| CliError::input(format!("--scheme {e}")))?;
-    let kernel = args::named::<KernelKind>(&a.kernel).map_err(|e| CliError::input(format!("--kernel {e}")))?;
+    let kernel = match &a.kernel {
+        Some(k) => args::named::<KernelKind>(k).map_err(|e| CliError::input(format!("--kernel {e}")))?,
+        None => RunSpec::default_kernel(scheme),
+    };
     let mut sizes = a.sizes.clone();
     sizes.sort_unstable();
     let mut rows = Vec::new();
     for &n in &sizes {
-        for &threads in &a.threads {
+        for (&precision, &threads) in a.precision.iter().flat_map(|p| a.threads.iter().map(move |t| (p, t))) {
             let mut spec = RunSpec::new(Problem::Sedov(Sedov::default()), scheme, 3, n);
             spec.kernel = kernel;
+            spec.precision = precision;
             spec.t_end = a.t_end;
             spec.threads = Some(threads);
             spec.config.global_dt = a.global_dt;
@@ -88,6 +97,7 @@ pub fn run(a: &BenchRunArgs, out: &mut dyn Write) -> Result<(), CliError> {
             rows.push(Row {
                 n,
                 particles: summary.particles,
+                precision: precision.name().to_string(),
                 threads,
                 steps: c.steps,
                 wall_seconds: summary.wall_seconds,
@@ -106,14 +116,15 @@ pub fn run(a: &BenchRunArgs, out: &mut dyn Write) -> Result<(), CliError> {
     } else {
         writeln!(
             out,
-            "\n|   n³ | threads | steps | wall s | particle-steps/s | pairs/s | density / force / other s | bytes/particle |"
+            "\n|   n³ | precision | threads | steps | wall s | particle-steps/s | pairs/s | density / force / other s | bytes/particle |"
         )?;
-        writeln!(out, "|---|---|---|---|---|---|---|---|")?;
+        writeln!(out, "|---|---|---|---|---|---|---|---|---|")?;
         for r in &rows {
             writeln!(
                 out,
-                "| {}³ | {} | {} | {:.2} | {:.3e} | {:.3e} | {:.2} / {:.2} / {:.2} | {} |",
+                "| {}³ | {} | {} | {} | {:.2} | {:.3e} | {:.3e} | {:.2} / {:.2} / {:.2} | {} |",
                 r.n,
+                r.precision,
                 r.threads,
                 r.steps,
                 r.wall_seconds,
