@@ -30,6 +30,12 @@ pub fn number_or_fraction(s: &str) -> Result<f64, String> {
     }
 }
 
+/// The adiabatic index γ wherever a command takes `--gamma`: a number or a fraction such as
+/// `5/3` ([`number_or_fraction`]; whether γ > 1 is checked where the gas is made).
+pub fn gamma(s: &str) -> Result<f64, String> {
+    number_or_fraction(s)
+}
+
 /// A finite, strictly positive float from the command line.
 pub fn positive(s: &str) -> Result<f64, String> {
     let x = finite(s)?;

@@ -12,17 +12,23 @@ pub enum CliError {
     /// A check the command performs did not pass: exit code 1.
     #[error("{0}")]
     CheckFailed(String),
-    /// Writing the output failed: exit code 2.
+    /// The command itself failed (a run whose time step collapsed, a particle that became
+    /// unphysical), not because of its input: exit code 3.
+    #[error("{0}")]
+    Internal(String),
+    /// Writing the output failed: exit code 3.
     #[error("cannot write output: {0}")]
     Io(#[from] std::io::Error),
 }
 
 impl CliError {
-    /// The process exit code for this error.
+    /// The process exit code for this error: 1 a failed check, 2 invalid input, 3 an I/O or
+    /// internal failure (the one mapping; see the crate documentation).
     pub fn exit_code(&self) -> u8 {
         match self {
             CliError::CheckFailed(_) => 1,
-            CliError::Input(_) | CliError::Io(_) => 2,
+            CliError::Input(_) => 2,
+            CliError::Internal(_) | CliError::Io(_) => 3,
         }
     }
 

@@ -1,8 +1,11 @@
 //! The `gdisph` checker CLI as a library: argument parsing and one module per subcommand, so
 //! that the integration tests can run commands in-process as well as through the binary.
 //!
-//! Exit codes: 0 success, 1 a check failed (a validation threshold, a broken law), 2 bad input
-//! (arguments, files). Every error is one line on stderr starting with `error: `.
+//! Exit codes ([`CliError::exit_code`]): 0 success; 1 a check failed (a validation threshold, a
+//! broken law); 2 invalid input (arguments, input files, a problem that cannot be set up, too
+//! many particles, an output path that cannot be created); 3 an I/O or internal failure (writing
+//! the output failed, or a run failed on its own: its time step collapsed or a particle became
+//! unphysical). Every error is one line on stderr starting with `error: `.
 
 #![deny(missing_docs)]
 

@@ -124,7 +124,7 @@ pub struct ProblemArgs {
     #[arg(long, value_name = "RHO,U,P", value_parser = primitive_triple, allow_hyphen_values = true)]
     pub right: Option<[f64; 3]>,
     /// The adiabatic index γ (every problem; a number or a fraction such as 5/3).
-    #[arg(long, value_parser = args::number_or_fraction, allow_hyphen_values = true)]
+    #[arg(long, value_parser = args::gamma, allow_hyphen_values = true)]
     pub gamma: Option<f64>,
     /// Shock tubes: the diaphragm position.
     #[arg(long, value_parser = args::finite, allow_hyphen_values = true)]

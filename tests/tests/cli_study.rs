@@ -46,11 +46,13 @@ fn study_writes_a_row_per_scheme_the_claims_and_a_figure() {
 }
 
 #[test]
-fn study_rejects_an_unknown_scheme_and_a_missing_folder() {
+fn study_rejects_an_unknown_scheme_and_an_output_that_is_a_file() {
+    let file = gdisph_tests::scratch_dir("study-out-file").join("a-file");
+    std::fs::write(&file, "not a folder").unwrap();
     for args in [
         &["study", "sod", "--schemes", "ssph,bogus"][..],
         &["study", "sod", "--schemes", "ssph,ssph"],
-        &["study", "sod", "--out", "/nonexistent/folder"],
+        &["study", "sod", "--out", file.to_str().unwrap()],
     ] {
         let out = gdisph(args);
         assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));

@@ -52,8 +52,8 @@ pub struct BenchRiemannArgs {
     /// problem a row (read fully into memory before the clock starts). Needs --gamma.
     #[arg(long)]
     pub input: Option<PathBuf>,
-    /// Adiabatic index γ > 1 (default 1.4 for the ensemble).
-    #[arg(long, value_parser = args::finite)]
+    /// Adiabatic index γ > 1, a number or a fraction such as 5/3 (default 1.4 for the ensemble).
+    #[arg(long, value_parser = args::gamma)]
     pub gamma: Option<f64>,
     /// Float type to compute in.
     #[arg(long, value_parser = args::named::<args::Precision>, default_value_t = args::Precision::F64)]

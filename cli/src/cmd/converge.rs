@@ -88,7 +88,11 @@ pub fn run_command(a: &ConvergeArgs, out: &mut dyn Write) -> Result<(), CliError
             },
             |_| {},
         )
-        .map_err(|e| CliError::CheckFailed(format!("n = {n}: {e}")))?;
+        .map_err(|e| match crate::cmd::run::run_error(e) {
+            CliError::Input(m) => CliError::Input(format!("n = {n}: {m}")),
+            CliError::Internal(m) => CliError::Internal(format!("n = {n}: {m}")),
+            other => other,
+        })?;
         let frame = last.ok_or_else(|| CliError::CheckFailed(format!("n = {n}: the run gave no frame")))?;
         let snapshot = frame.to_snapshot(&spec.metadata(), spec.kernel);
         let report = checker::validate(&snapshot, &spec.problem, &options)

@@ -204,7 +204,6 @@ fn print_table(
     report: &Report,
     failures: &[(String, Failure)],
     threads: usize,
-    a: &FuzzRiemannArgs,
     out: &mut dyn Write,
 ) -> Result<(), CliError> {
     let secs = report.elapsed.as_secs_f64();
@@ -219,7 +218,6 @@ fn print_table(
         report.solved() as f64 / secs,
         if report.time_limit_reached { " (time limit reached)" } else { "" }
     )?;
-    let _ = a;
     writeln!(
         out,
         "{:<6} {:<4} {:>11} {:>8} {:>10} {:>9} {:>9} {:>10} {:>10} {:>10} {:>10} {:>10}",
@@ -381,7 +379,7 @@ fn run_riemann(a: &FuzzRiemannArgs, out: &mut dyn Write) -> Result<(), CliError>
     if a.json {
         print_json(&report, &failures, threads, out)?;
     } else {
-        print_table(&report, &failures, threads, a, out)?;
+        print_table(&report, &failures, threads, out)?;
     }
     let n = report.failures();
     if n > 0 {

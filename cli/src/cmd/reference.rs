@@ -50,9 +50,15 @@ pub fn table(a: &ReferenceArgs) -> Result<ReferenceTable, CliError> {
             ReferenceTable::shock_tube(a.problem.name(), &tube, t, a.n, range)
         }
         Problem::Sedov(s) => {
-            let range = (a.region.xmin.is_some() || a.region.xmax.is_some())
-                .then(|| (a.region.xmin.unwrap_or(0.0), a.region.xmax.unwrap_or(0.5)));
-            ReferenceTable::sedov(&s, a.dim.unwrap_or(a.problem.default_dim()), t, a.n, range)
+            let dim = a.dim.unwrap_or(a.problem.default_dim());
+            let range = match (a.region.xmin, a.region.xmax) {
+                (None, None) => None,
+                (lo, Some(hi)) => Some((lo.unwrap_or(0.0), hi)),
+                (lo, None) => {
+                    Some((lo.unwrap_or(0.0), ReferenceTable::sedov_default_rmax(&s, dim, t).map_err(CliError::input)?))
+                }
+            };
+            ReferenceTable::sedov(&s, dim, t, a.n, range)
         }
         _ => {
             return Err(CliError::input(format!(

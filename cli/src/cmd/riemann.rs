@@ -16,8 +16,8 @@ pub struct RiemannArgs {
     /// The solver: exact, hll, hllc, pvrs, trrs, tsrs or anrs.
     #[arg(long, value_parser = args::named::<SolverKind>)]
     pub solver: SolverKind,
-    /// Adiabatic index γ > 1.
-    #[arg(long, value_parser = args::finite)]
+    /// Adiabatic index γ > 1 (a number or a fraction such as 5/3).
+    #[arg(long, value_parser = args::gamma)]
     pub gamma: f64,
     /// Left state as RHO,U,P (density ≥ 0, velocity, pressure ≥ 0).
     #[arg(long, value_name = "RHO,U,P", value_parser = primitive_triple, allow_hyphen_values = true)]

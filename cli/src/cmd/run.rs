@@ -337,5 +337,5 @@ pub fn run_command(a: &RunArgs, out: &mut dyn Write) -> Result<(), CliError> {
 /// A driver error as the CLI reports it: invalid input (exit 2) or a run that failed on its
 /// own (exit 3).
 pub fn run_error(e: RunError) -> CliError {
-    if e.is_invalid_input() { CliError::input(e.to_string()) } else { CliError::CheckFailed(e.to_string()) }
+    if e.is_invalid_input() { CliError::input(e.to_string()) } else { CliError::Internal(e.to_string()) }
 }

@@ -53,7 +53,8 @@ pub struct StudyArgs {
     /// The region compared (`--xmin`, `--xmax`).
     #[command(flatten)]
     pub region: RegionArgs,
-    /// Also write PROBLEM.md (the table and the claims) and PROBLEM.png (the figure) here.
+    /// Also write PROBLEM.md (the table and the claims) and PROBLEM.png (the figure) in this
+    /// folder (created with any missing parents).
     #[arg(long)]
     pub out: Option<PathBuf>,
 }
@@ -236,10 +237,12 @@ pub fn run(a: &StudyArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let options = Options { region: a.region.region(&problem)?, ..Options::default() };
     let mut run = a.run.clone();
     run.beta = None;
-    if let Some(dir) = &a.out
-        && !dir.is_dir()
-    {
-        return Err(CliError::input(format!("--out {}: not a folder", dir.display())));
+    if let Some(dir) = &a.out {
+        if dir.exists() && !dir.is_dir() {
+            return Err(CliError::input(format!("--out {}: not a folder", dir.display())));
+        }
+        std::fs::create_dir_all(dir)
+            .map_err(|e| CliError::input(format!("--out {}: cannot create the folder: {e}", dir.display())))?;
     }
     let results = entries(a.problem, &a.params, &run, &schemes, snapshots, &options)?;
     let text = render(&problem, &results);

@@ -37,6 +37,10 @@ pub struct ValidateArgs {
     /// Print one JSON object instead of the table.
     #[arg(long)]
     pub json: bool,
+    /// Wrap coordinates that lie outside the periodic box [box_lo, box_lo + BoxSize) into it
+    /// (box_lo: 0, or what our snapshots record). Without it such a snapshot is refused (exit 2).
+    #[arg(long)]
+    pub wrap: bool,
 }
 
 fn parse_thresholds(s: &str) -> Result<Thresholds, String> {
@@ -146,9 +150,25 @@ pub fn read_snapshot(path: &Path) -> Result<Snapshot, CliError> {
     Snapshot::read(path).map_err(CliError::input)
 }
 
+/// Checks that `snapshot` (read from `path`) is physical (positive densities and masses,
+/// non-negative u and p) and that its coordinates lie in its periodic box, or wraps them into the
+/// box when `wrap` is set; the errors name the file, the dataset and the particle index.
+pub fn check_snapshot(snapshot: &mut Snapshot, path: &Path, wrap: bool) -> Result<(), CliError> {
+    snapshot.check_physical(path).map_err(CliError::input)?;
+    let lo = [checker::box_lo(snapshot, 0), checker::box_lo(snapshot, 1), checker::box_lo(snapshot, 2)];
+    if wrap {
+        snapshot.wrap_into_box(lo);
+        return Ok(());
+    }
+    snapshot
+        .check_in_box(path, lo)
+        .map_err(|e| CliError::input(format!("{e}, or pass --wrap to wrap them into the box")))
+}
+
 /// Runs `gdisph validate`.
 pub fn run(a: &ValidateArgs, out: &mut dyn Write) -> Result<(), CliError> {
-    let snapshot = read_snapshot(&a.snapshot)?;
+    let mut snapshot = read_snapshot(&a.snapshot)?;
+    check_snapshot(&mut snapshot, &a.snapshot, a.wrap)?;
     let (problem, label) = resolve_problem(a.problem, &a.params, &snapshot, &a.snapshot)?;
     let options = Options { region: a.region.region(&problem)?, max_l1: a.max_l1.unwrap_or_default() };
     let report = checker::validate(&snapshot, &problem, &options)

@@ -72,6 +72,91 @@ impl Snapshot {
         Ok(())
     }
 
+    /// Checks that the values are physical, naming the dataset and the particle index of the
+    /// first one that is not: densities > 0, masses > 0, internal energies ≥ 0 and pressures
+    /// ≥ 0 (fields the source did not have, see [`absent`](Self::absent), are not checked).
+    /// [`Snapshot::validate`] (run by the readers) checks that they are finite.
+    pub fn check_physical(&self, path: &Path) -> Result<()> {
+        let columns: [(Field, Option<&[f64]>, bool); 4] = [
+            (Field::Densities, Some(&self.densities), true),
+            (Field::Masses, Some(&self.masses), true),
+            (Field::InternalEnergies, Some(&self.internal_energies), false),
+            (Field::Pressures, self.pressures.as_deref(), false),
+        ];
+        for (field, values, strict) in columns {
+            let Some(values) = values else { continue };
+            if self.absent.contains(&field) {
+                continue;
+            }
+            finite(path, &dataset_name(field), values.iter().copied())?;
+            if let Some((index, &value)) =
+                values.iter().enumerate().find(|(_, v)| if strict { !(**v > 0.0) } else { !(**v >= 0.0) })
+            {
+                return Err(SnapshotError::Unphysical {
+                    path: path.to_owned(),
+                    dataset: dataset_name(field),
+                    index,
+                    value,
+                    requirement: if strict { "must be positive" } else { "must not be negative" },
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Checks that every coordinate lies in the periodic box [lo, lo + BoxSize) along each of the
+    /// first [`dimension`](Self::dimension) axes whose `BoxSize` is known (not 0); `lo` is the
+    /// box's lower corner (0 for SWIFT and GADGET files; our snapshots record it as the metadata
+    /// `box_lo_x/y/z`). A round-off of 10⁻⁶ BoxSize beyond either end is accepted (single
+    /// precision). The error names the first particle outside and the shift that would move
+    /// the coordinates into the box.
+    pub fn check_in_box(&self, path: &Path, lo: [f64; 3]) -> Result<()> {
+        const AXES: [&str; 3] = ["x", "y", "z"];
+        for k in 0..self.dimension.min(3) {
+            let size = self.box_size[k];
+            if !(size > 0.0) {
+                continue;
+            }
+            let slack = 1e-6 * size;
+            let outside = |x: f64| !(x >= lo[k] - slack && x < lo[k] + size + slack);
+            if let Some(index) = self.positions.iter().position(|p| outside(p[k])) {
+                let (min, max) = self
+                    .positions
+                    .iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(p[k]), b.max(p[k])));
+                return Err(SnapshotError::OutsideBox {
+                    path: path.to_owned(),
+                    index,
+                    axis: AXES[k],
+                    value: self.positions[index][k],
+                    lo: lo[k],
+                    size,
+                    min,
+                    max,
+                    shift: if min >= lo[k] - 0.5 * size - slack && max < lo[k] + 0.5 * size + slack {
+                        0.5 * size
+                    } else {
+                        lo[k] - min
+                    },
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Wraps every coordinate into the periodic box [lo, lo + BoxSize) along each of the first
+    /// [`dimension`](Self::dimension) axes whose `BoxSize` is known (not 0).
+    pub fn wrap_into_box(&mut self, lo: [f64; 3]) {
+        for k in 0..self.dimension.min(3) {
+            let size = self.box_size[k];
+            if size > 0.0 {
+                for p in &mut self.positions {
+                    p[k] = lo[k] + (p[k] - lo[k]).rem_euclid(size);
+                }
+            }
+        }
+    }
+
     /// Reorders every particle column by increasing id (a stable sort: equal ids keep their
     /// order). SWIFT writes particles in cell order; sorting two snapshots by id lines them up.
     pub fn sort_by_id(&mut self) {

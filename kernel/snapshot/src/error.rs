@@ -94,6 +94,49 @@ pub enum SnapshotError {
         /// The value found.
         value: f64,
     },
+    /// A value is finite but physically impossible (a density ≤ 0, a negative internal energy
+    /// or pressure, a mass ≤ 0); found by [`Snapshot::check_physical`](super::Snapshot::check_physical).
+    #[error("{path}: dataset `{dataset}`: value {value} at particle index {index} {requirement}", path = path.display())]
+    Unphysical {
+        /// The file.
+        path: PathBuf,
+        /// The dataset (`PartType0/Densities`).
+        dataset: String,
+        /// The particle index (0-based, in file order).
+        index: usize,
+        /// The value found.
+        value: f64,
+        /// What the value must satisfy, in words (`must be positive`).
+        requirement: &'static str,
+    },
+    /// A coordinate lies outside the periodic box along a direction; found by
+    /// [`Snapshot::check_in_box`](super::Snapshot::check_in_box).
+    #[error(
+        "{path}: dataset `PartType0/Coordinates`: particle index {index} has {axis} = {value}, outside the periodic box [{lo}, {hi}) along {axis} (the coordinates span [{min}, {max}]): shift the coordinates by {shift:+} along {axis} into [box_lo, box_lo + BoxSize)",
+        path = path.display(),
+        hi = lo + size
+    )]
+    OutsideBox {
+        /// The file.
+        path: PathBuf,
+        /// The particle index (0-based, in file order).
+        index: usize,
+        /// The axis (`x`, `y`, `z`).
+        axis: &'static str,
+        /// The coordinate found.
+        value: f64,
+        /// The box's lower corner along the axis.
+        lo: f64,
+        /// The box's side length along the axis.
+        size: f64,
+        /// The smallest coordinate along the axis.
+        min: f64,
+        /// The largest coordinate along the axis.
+        max: f64,
+        /// The suggested shift: BoxSize/2 for a domain centred on box_lo ([−L/2, L/2), as PySPH
+        /// writes it), else box_lo minus the smallest coordinate.
+        shift: f64,
+    },
     /// A CSV file could not be parsed.
     #[error("{path}:{line}: {}{message}", column.as_ref().map(|c| format!("column `{c}`: ")).unwrap_or_default(), path = path.display())]
     Csv {

@@ -112,12 +112,19 @@ impl ReferenceTable {
         Self::new(header, "x", rows)
     }
 
+    /// The default outer radius of a Sedov table at time t: max(0.5, 1.2 r_s(t)), so that the
+    /// table always covers the shock (r_s ≈ 1.15 at t = 1 for E = ρ0 = 1, γ = 5/3 in 3D).
+    pub fn sedov_default_rmax(problem: &Sedov, dim: usize, t: f64) -> Result<f64, CheckError> {
+        check_time(t)?;
+        Ok(0.5f64.max(1.2 * SedovReference::new(problem, dim)?.shock_radius(t)?))
+    }
+
     /// The Sedov–Taylor blast of `problem` in `dim` dimensions at time t on `n` cell centres of
-    /// the radius range `range` (default [0, ½]).
+    /// the radius range `range` (default [0, [`sedov_default_rmax`](Self::sedov_default_rmax)]).
     pub fn sedov(problem: &Sedov, dim: usize, t: f64, n: usize, range: Option<(f64, f64)>) -> Result<Self, CheckError> {
         check_time(t)?;
         let reference = SedovReference::new(problem, dim)?;
-        let range = range.unwrap_or((0.0, 0.5));
+        let range = range.unwrap_or((0.0, Self::sedov_default_rmax(problem, dim, t)?));
         if range.0 < 0.0 {
             return Err(CheckError::Parameters(format!("radius {} must not be negative", range.0)));
         }

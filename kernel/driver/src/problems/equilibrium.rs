@@ -53,9 +53,9 @@ impl PressureEquilibrium {
             ([0.0, 0.25], [0.25, 0.75]),
             ([0.75, 0.25], [1.0, 0.75]),
         ] {
-            sites.extend(fill(&region(lo, hi), self.rho_out, m_out));
+            sites.extend(fill(&region(lo, hi), self.rho_out, m_out)?);
         }
-        sites.extend(fill(&region([0.25, 0.25], [0.75, 0.75]), self.rho_in, m_in));
+        sites.extend(fill(&region([0.25, 0.25], [0.75, 0.75]), self.rho_in, m_in)?);
         let p0 = self.p0;
         Ok(Layout { lo: [0.0; D], size: [1.0; D], sites, state: Box::new(move |_| ([0.0; D], p0)) })
     }

@@ -78,13 +78,13 @@ impl KelvinHelmholtz {
         let sites = match self.variant {
             KelvinHelmholtzVariant::Seed => {
                 let m_dense = if lattice == LatticeKind::EqualSpacing { 2.0 * unit_mass } else { unit_mass };
-                let mut v = fill(&band(0.0, 0.25), 1.0, unit_mass);
-                v.extend(fill(&band(0.25, 0.75), 2.0, m_dense));
-                v.extend(fill(&band(0.75, 1.0), 1.0, unit_mass));
+                let mut v = fill(&band(0.0, 0.25), 1.0, unit_mass)?;
+                v.extend(fill(&band(0.25, 0.75), 2.0, m_dense)?);
+                v.extend(fill(&band(0.75, 1.0), 1.0, unit_mass)?);
                 v
             }
             KelvinHelmholtzVariant::McNally => {
-                let mut v = fill(&band(0.0, 1.0), 1.0, unit_mass);
+                let mut v = fill(&band(0.0, 1.0), 1.0, unit_mass)?;
                 v.iter_mut().for_each(|s| s.m *= mcnally_profile(s.x[1]).0);
                 v
             }

@@ -1,6 +1,8 @@
 //! Cartesian lattices filling boxes at a given density, the building block of every initial
 //! condition.
 
+use super::ProblemError;
+
 /// How a density contrast is represented.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum LatticeKind {
@@ -37,7 +39,9 @@ pub struct Site<const D: usize> {
 /// cells across the region (so that periodic regions tile exactly), and the mass is then set
 /// to ρ × (cell volume) so that the density is exact; masses therefore equal `mass` up to that
 /// rounding (exactly when ρ·V/m is a whole D-th power).
-pub fn fill<const D: usize>(region: &Region<D>, rho: f64, mass: f64) -> Vec<Site<D>> {
+///
+/// A lattice of more than [`MAX_PARTICLES`] sites is refused before anything is allocated.
+pub fn fill<const D: usize>(region: &Region<D>, rho: f64, mass: f64) -> Result<Vec<Site<D>>, ProblemError> {
     let target = (mass / rho).powf(1.0 / D as f64);
     let mut counts = [0usize; D];
     let mut widths = [0.0; D];
@@ -49,8 +53,12 @@ pub fn fill<const D: usize>(region: &Region<D>, rho: f64, mass: f64) -> Vec<Site
     let volume: f64 = widths.iter().product();
     let m = rho * volume;
     let spacing = volume.powf(1.0 / D as f64);
-    let total: usize = counts.iter().product();
-    (0..total)
+    let total =
+        counts.iter().try_fold(1usize, |a, &c| a.checked_mul(c)).filter(|&t| t <= MAX_PARTICLES).ok_or_else(|| {
+            let wanted: f64 = counts.iter().map(|&c| c as f64).product();
+            too_many(format!("a lattice of {wanted:.3e} particles"))
+        })?;
+    Ok((0..total)
         .map(|mut index| {
             let mut x = [0.0; D];
             for k in 0..D {
@@ -60,7 +68,20 @@ pub fn fill<const D: usize>(region: &Region<D>, rho: f64, mass: f64) -> Vec<Site
             }
             Site { x, m, spacing }
         })
-        .collect()
+        .collect())
+}
+
+/// The most particles a problem's initial conditions may have: 2³¹ (2 147 483 648). The driver
+/// keeps of the order of a kilobyte per particle, so a larger set could not be run on any machine
+/// this code targets; a request above it (`n = 100000` in 3D asks for 10¹⁵) is refused as
+/// invalid input before anything is allocated, rather than aborting in the allocator.
+pub const MAX_PARTICLES: usize = 1 << 31;
+
+/// The error for a request of more than [`MAX_PARTICLES`] particles; `what` says how many.
+pub(super) fn too_many(what: String) -> ProblemError {
+    ProblemError::Parameter(format!(
+        "too many particles: {what}, more than the limit of {MAX_PARTICLES} (2^31); lower n"
+    ))
 }
 
 #[cfg(test)]
@@ -70,7 +91,7 @@ mod tests {
     #[test]
     fn lattice_has_the_density_it_was_asked_for() {
         let r = Region { lo: [0.0, 0.0], hi: [1.0, 0.5] };
-        let sites = fill(&r, 4.0, 1.0 / 400.0);
+        let sites = fill(&r, 4.0, 1.0 / 400.0).unwrap();
         let total: f64 = sites.iter().map(|s| s.m).sum();
         assert!((total - 4.0 * 0.5).abs() < 1e-12);
         assert_eq!(sites.len(), 40 * 20);

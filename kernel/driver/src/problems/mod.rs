@@ -17,7 +17,7 @@ mod shock_tube;
 pub use equilibrium::PressureEquilibrium;
 pub use from_file::from_snapshot;
 pub use kelvin_helmholtz::{KelvinHelmholtz, KelvinHelmholtzVariant, mcnally_profile};
-pub use lattice::{LatticeKind, Region, Site, fill};
+pub use lattice::{LatticeKind, MAX_PARTICLES, Region, Site, fill};
 pub use sedov::{Deposit, Sedov};
 pub use shock_tube::ShockTube;
 
@@ -113,6 +113,12 @@ impl Problem {
     ) -> Result<InitialConditions<T, D>, ProblemError> {
         if n < 2 {
             return Err(ProblemError::Parameter(format!("n = {n}: at least 2 particles per unit length")));
+        }
+        // n^D is the count of a unit volume at density 1: refuse a hopeless n before the layout
+        // (the lattices check their exact counts as well).
+        let estimate = (n as f64).powi(D as i32);
+        if estimate > MAX_PARTICLES as f64 {
+            return Err(lattice::too_many(format!("n = {n} in {D}D asks for about {estimate:.3e} particles")));
         }
         let gas = IdealGas::new(self.gamma()).map_err(|e| ProblemError::Parameter(e.to_string()))?;
         let unit_mass = (1.0 / n as f64).powi(D as i32);

@@ -91,7 +91,7 @@ impl Sedov {
                 self.center
             )));
         }
-        let sites = fill(&Region { lo: [-0.5; D], hi: [0.5; D] }, self.rho0, unit_mass * self.rho0);
+        let sites = fill(&Region { lo: [-0.5; D], hi: [0.5; D] }, self.rho0, unit_mass * self.rho0)?;
         let p = self.ambient_pressure;
         Ok(Layout { lo: [-0.5; D], size: [1.0; D], sites, state: Box::new(move |_| ([0.0; D], p)) })
     }

@@ -68,14 +68,14 @@ impl ShockTube {
         let (left, right) = (region(self.x0 - 1.0, self.x0), region(self.x0, self.x0 + 1.0));
         let sites = match lattice {
             LatticeKind::EqualMass => {
-                let mut v = fill(&left, self.left[0], unit_mass);
-                v.extend(fill(&right, self.right[0], unit_mass));
+                let mut v = fill(&left, self.left[0], unit_mass)?;
+                v.extend(fill(&right, self.right[0], unit_mass)?);
                 v
             }
             LatticeKind::EqualSpacing => {
-                let mut l = fill(&left, 1.0, unit_mass);
+                let mut l = fill(&left, 1.0, unit_mass)?;
                 l.iter_mut().for_each(|s| s.m *= self.left[0]);
-                let mut r = fill(&right, 1.0, unit_mass);
+                let mut r = fill(&right, 1.0, unit_mass)?;
                 r.iter_mut().for_each(|s| s.m *= self.right[0]);
                 l.extend(r);
                 l
