@@ -648,8 +648,8 @@ typedef struct gdisph_derived_f32 {
      */
     float sound_speed;
     /**
-     * The grad-h factor F_i: f_i = (1 + h_i/(D ρ_i) ∂ρ_i/∂h_i)^−1 (Ω_i floored at
-     * 0.01) in SSPH, 1 in DISPH and GDISPH (which carry `grad_h_correction`).
+     * The grad-h factor f_i = (1 + h_i/(D y_i) ∂y_i/∂h_i)^−1 (Ω_i floored at 0.01):
+     * from ρ in SSPH, from q in DISPH and GDISPH (the kernel's default `GradH`).
      */
     float f_grad;
     /**
@@ -669,8 +669,9 @@ typedef struct gdisph_derived_f32 {
      */
     float mass_density;
     /**
-     * Hopkins (2013)'s grad-h correction C_i = h_i ∂y_i/∂h_i / (D ρ_i Ω_i) of DISPH
-     * and GDISPH (zero in SSPH).
+     * Hopkins (2013)'s grad-h correction C_i = h_i ∂y_i/∂h_i / (D ρ_i Ω_i), used by
+     * the pair force as x_j f_i − m_j C_i; zero in SSPH and with the default
+     * `GradH` of DISPH and GDISPH.
      */
     float grad_h_correction;
 } gdisph_derived_f32;
@@ -798,8 +799,8 @@ typedef struct gdisph_derived_f64 {
      */
     double sound_speed;
     /**
-     * The grad-h factor F_i: f_i = (1 + h_i/(D ρ_i) ∂ρ_i/∂h_i)^−1 (Ω_i floored at
-     * 0.01) in SSPH, 1 in DISPH and GDISPH (which carry `grad_h_correction`).
+     * The grad-h factor f_i = (1 + h_i/(D y_i) ∂y_i/∂h_i)^−1 (Ω_i floored at 0.01):
+     * from ρ in SSPH, from q in DISPH and GDISPH (the kernel's default `GradH`).
      */
     double f_grad;
     /**
@@ -819,8 +820,9 @@ typedef struct gdisph_derived_f64 {
      */
     double mass_density;
     /**
-     * Hopkins (2013)'s grad-h correction C_i = h_i ∂y_i/∂h_i / (D ρ_i Ω_i) of DISPH
-     * and GDISPH (zero in SSPH).
+     * Hopkins (2013)'s grad-h correction C_i = h_i ∂y_i/∂h_i / (D ρ_i Ω_i), used by
+     * the pair force as x_j f_i − m_j C_i; zero in SSPH and with the default
+     * `GradH` of DISPH and GDISPH.
      */
     double grad_h_correction;
 } gdisph_derived_f64;

@@ -241,8 +241,8 @@ macro_rules! float_types {
                 pub pressure: $t,
                 /// c_i = √(γ P_i/ρ_i).
                 pub sound_speed: $t,
-                /// The grad-h factor F_i: f_i = (1 + h_i/(D ρ_i) ∂ρ_i/∂h_i)^−1 (Ω_i floored at
-                /// 0.01) in SSPH, 1 in DISPH and GDISPH (which carry `grad_h_correction`).
+                /// The grad-h factor f_i = (1 + h_i/(D y_i) ∂y_i/∂h_i)^−1 (Ω_i floored at 0.01):
+                /// from ρ in SSPH, from q in DISPH and GDISPH (the kernel's default `GradH`).
                 pub f_grad: $t,
                 /// ∇·v_i = −(1/y_i) Σ_j x_j v_ij·∇_i W_ij(h_i).
                 pub div_v: $t,
@@ -252,8 +252,9 @@ macro_rules! float_types {
                 pub balsara: $t,
                 /// The kernel mass density Σ_j m_j W_ij(h_i) (what h is solved from).
                 pub mass_density: $t,
-                /// Hopkins (2013)'s grad-h correction C_i = h_i ∂y_i/∂h_i / (D ρ_i Ω_i) of DISPH
-                /// and GDISPH (zero in SSPH).
+                /// Hopkins (2013)'s grad-h correction C_i = h_i ∂y_i/∂h_i / (D ρ_i Ω_i), used by
+                /// the pair force as x_j f_i − m_j C_i; zero in SSPH and with the default
+                /// `GradH` of DISPH and GDISPH.
                 pub grad_h_correction: $t,
             }
 

@@ -42,6 +42,7 @@ module gdisph
 
   type, bind(c) :: gdisph_derived_f64
      real(c_double) :: rho, y, x, pressure, sound_speed, f_grad, div_v, curl_v, balsara
+     real(c_double) :: mass_density, grad_h_correction
   end type gdisph_derived_f64
 
   type, bind(c) :: gdisph_force_f64
