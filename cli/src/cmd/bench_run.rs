@@ -58,6 +58,8 @@ struct Row {
     threads: usize,
     steps: u64,
     wall_seconds: f64,
+    updates: u64,
+    ns_per_update: f64,
     particle_steps_per_second: f64,
     pair_evaluations_per_second: f64,
     seconds_density: f64,
@@ -101,6 +103,8 @@ pub fn run(a: &BenchRunArgs, out: &mut dyn Write) -> Result<(), CliError> {
                 threads,
                 steps: c.steps,
                 wall_seconds: summary.wall_seconds,
+                updates: c.particle_updates,
+                ns_per_update: summary.wall_seconds * 1e9 / c.particle_updates.max(1) as f64,
                 particle_steps_per_second: c.particle_updates as f64 / summary.wall_seconds,
                 pair_evaluations_per_second: c.pair_evaluations as f64 / summary.wall_seconds,
                 seconds_density: c.seconds_density,
@@ -116,19 +120,20 @@ pub fn run(a: &BenchRunArgs, out: &mut dyn Write) -> Result<(), CliError> {
     } else {
         writeln!(
             out,
-            "\n|   n³ | precision | threads | steps | wall s | particle-steps/s | pairs/s | density / force / other s | bytes/particle |"
+            "\n|   n³ | precision | threads | steps | updates | wall s | ns/update | pairs/s | density / force / other s | bytes/particle |"
         )?;
-        writeln!(out, "|---|---|---|---|---|---|---|---|---|")?;
+        writeln!(out, "|---|---|---|---|---|---|---|---|---|---|")?;
         for r in &rows {
             writeln!(
                 out,
-                "| {}³ | {} | {} | {} | {:.2} | {:.3e} | {:.3e} | {:.2} / {:.2} / {:.2} | {} |",
+                "| {}³ | {} | {} | {} | {} | {:.2} | {:.0} | {:.3e} | {:.2} / {:.2} / {:.2} | {} |",
                 r.n,
                 r.precision,
                 r.threads,
                 r.steps,
+                r.updates,
                 r.wall_seconds,
-                r.particle_steps_per_second,
+                r.ns_per_update,
                 r.pair_evaluations_per_second,
                 r.seconds_density,
                 r.seconds_force,

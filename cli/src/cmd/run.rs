@@ -124,9 +124,10 @@ pub struct RunArgs {
     /// W(r, h0).
     #[arg(long, value_parser = |s: &str| s.parse::<Deposit>())]
     pub deposit: Option<Deposit>,
-    /// The final snapshot (missing folders are created).
+    /// The final snapshot (missing folders are created; default `PROBLEM.hdf5` in the current
+    /// folder).
     #[arg(long)]
-    pub out: PathBuf,
+    pub out: Option<PathBuf>,
 }
 
 impl SchemeArgs {
@@ -285,15 +286,17 @@ pub fn run_command(a: &RunArgs, out: &mut dyn Write) -> Result<(), CliError> {
         }
         None => None,
     };
-    let format = a.format.unwrap_or(match a.out.extension().and_then(|e| e.to_str()) {
+    let out_path = a.out.clone().unwrap_or_else(|| PathBuf::from(format!("{}.hdf5", a.problem.name())));
+    let format = a.format.unwrap_or(match out_path.extension().and_then(|e| e.to_str()) {
         Some("csv") => Format::Csv,
         _ => Format::Hdf5,
     });
-    if let Some(dir) = a.out.parent()
+    if let Some(dir) = out_path.parent()
         && !dir.as_os_str().is_empty()
     {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| CliError::input(format!("--out {}: cannot create {}: {e}", a.out.display(), dir.display())))?;
+        std::fs::create_dir_all(dir).map_err(|e| {
+            CliError::input(format!("--out {}: cannot create {}: {e}", out_path.display(), dir.display()))
+        })?;
     }
     let bar = ProgressBar::new(a.quiet);
     let mut index = 0usize;
@@ -303,7 +306,7 @@ pub fn run_command(a: &RunArgs, out: &mut dyn Write) -> Result<(), CliError> {
         &spec,
         initial,
         |frame| {
-            let path = snapshot_path(&a.out, index, spec.snapshots);
+            let path = snapshot_path(&out_path, index, spec.snapshots);
             if index > 0 || spec.snapshots > 1 {
                 write_frame(frame, &spec, &path, format)?;
             }
