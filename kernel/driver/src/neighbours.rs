@@ -11,6 +11,7 @@
 use crate::cells::{CellGrid, SubGrid};
 use crate::domain::Domain;
 use gdisph_kernel::{Real, Vector};
+use rayon::prelude::*;
 
 /// When the main grid is rebuilt: once the largest drift since the build exceeds this
 /// fraction of a cell (a query then visits cells within r + drift), or once more than
@@ -73,25 +74,27 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
     /// drift has been updated by [`update`](Self::update)).
     pub fn stale(&self, supports: &[T]) -> bool {
         let w = self.grid.width();
-        let large = supports.iter().filter(|&&h| h > w).count();
+        let large = supports.par_iter().filter(|&&h| h > w).count();
         self.drift > T::lit(DRIFT_FRACTION) * w || large as f64 > LARGE_FRACTION * supports.len() as f64
     }
 
     /// Records the particles' current `positions` (in cell order) and rebuilds the grid of
     /// large particles for the current `supports`.
     pub fn update(&mut self, positions: &[Vector<T, D>], supports: &[T]) {
-        let mut drift2 = T::zero();
-        for (x, x0) in positions.iter().zip(&self.built_at) {
-            drift2 = drift2.max((*x - *x0).norm2());
-        }
+        let drift2 = positions
+            .par_iter()
+            .zip(self.built_at.par_iter())
+            .map(|(x, x0)| (*x - *x0).norm2())
+            .reduce(T::zero, T::max);
         self.drift = drift2.sqrt();
         self.refresh_large(positions, supports);
     }
 
     fn refresh_large(&mut self, positions: &[Vector<T, D>], supports: &[T]) {
         let w = self.grid.width();
-        let members: Vec<u32> = (0..supports.len() as u32).filter(|&j| supports[j as usize] > w).collect();
-        self.large_reach = members.iter().map(|&j| supports[j as usize]).fold(T::zero(), T::max);
+        let members: Vec<u32> =
+            (0..supports.len() as u32).into_par_iter().filter(|&j| supports[j as usize] > w).collect();
+        self.large_reach = members.par_iter().map(|&j| supports[j as usize]).reduce(T::zero, T::max);
         self.large = SubGrid::new(self.grid.domain(), positions, members, self.large_reach.max(w));
     }
 

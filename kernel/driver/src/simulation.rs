@@ -285,14 +285,15 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
                     *d = pd;
                 });
         }
-        for (s, w) in self.supports.iter_mut().zip(&self.p.work) {
-            *s = self.kernel.support_radius(w.h);
-        }
+        let kernel = &self.kernel;
+        self.supports.par_iter_mut().zip(self.p.work.par_iter()).for_each(|(s, w)| *s = kernel.support_radius(w.h));
         self.neighbours.update(&self.p.positions, &self.supports);
         if self.neighbours.stale(&self.supports) {
             self.rebuild_grid();
         }
-        let active: Vec<u32> = (0..self.p.len() as u32).filter(|&k| self.p.steps[k as usize].t1 == next).collect();
+        let steps = &self.p.steps;
+        let active: Vec<u32> =
+            (0..self.p.len() as u32).into_par_iter().filter(|&k| steps[k as usize].t1 == next).collect();
         self.counters.seconds_other += start.elapsed().as_secs_f64();
         let sums = self.evaluate(&active)?;
         let start = Instant::now();
