@@ -135,6 +135,7 @@ impl Frame {
         snap.densities = self.densities.clone();
         snap.internal_energies = self.internal_energies.clone();
         snap.pressures = Some(self.pressures.clone());
+        snap.scheme_densities = Some(self.scheme_densities.clone());
         snap.smoothing_lengths = self.smoothing_lengths.clone();
         snap.ids = self.ids.clone();
         snap

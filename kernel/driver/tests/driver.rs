@@ -95,6 +95,23 @@ fn the_final_state_does_not_depend_on_the_number_of_snapshots() {
     }
 }
 
+/// `Densities` is the kernel mass density for every scheme; the scheme's own density (y for
+/// SSPH, m q/U for DISPH-type schemes) is carried separately: identical for SSPH, and for
+/// GDISPH within the smoothing difference of the two in Sod's smooth regions (a few percent).
+#[test]
+fn frames_carry_the_mass_density_and_the_schemes_own_density() {
+    let (_, ssph) = run_to_end(&spec(Problem::ShockTube(ShockTube::sod()), SchemeKind::Ssph, 1, 100, 0.02));
+    assert_eq!(ssph.densities, ssph.scheme_densities);
+    let (_, g) = run_to_end(&spec(Problem::ShockTube(ShockTube::sod()), SchemeKind::Gdisph, 1, 100, 0.02));
+    assert_ne!(g.densities, g.scheme_densities);
+    let median = {
+        let mut r: Vec<f64> = g.densities.iter().zip(&g.scheme_densities).map(|(a, b)| (a / b - 1.0).abs()).collect();
+        r.sort_by(f64::total_cmp);
+        r[r.len() / 2]
+    };
+    assert!(median < 0.02, "median |ρ / ρ_scheme − 1| = {median}");
+}
+
 #[test]
 fn the_pressure_equilibrium_square_stays_at_rest_with_density_independent_schemes() {
     let problem = Problem::PressureEquilibrium(PressureEquilibrium::default());

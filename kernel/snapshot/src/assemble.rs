@@ -135,6 +135,7 @@ impl Reader<'_> {
         snapshot.internal_energies =
             self.scalars(Field::InternalEnergies, n)?.ok_or_else(|| self.missing(Field::InternalEnergies))?;
         snapshot.pressures = self.scalars(Field::Pressures, n)?;
+        snapshot.scheme_densities = self.scalars(Field::SchemeDensities, n)?;
         snapshot.smoothing_lengths =
             self.scalars(Field::SmoothingLengths, n)?.ok_or_else(|| self.missing(Field::SmoothingLengths))?;
         snapshot.ids = self.ids(n)?;

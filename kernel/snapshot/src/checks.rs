@@ -39,12 +39,13 @@ impl Snapshot {
             return Err(bad("HydroScheme/Kernel gamma", format!("{g} is not a positive finite number")));
         }
         let n = self.len();
-        let columns: [(Field, Option<usize>); 7] = [
+        let columns: [(Field, Option<usize>); 8] = [
             (Field::Velocities, Some(self.velocities.len())),
             (Field::Masses, Some(self.masses.len())),
             (Field::Densities, Some(self.densities.len())),
             (Field::InternalEnergies, Some(self.internal_energies.len())),
             (Field::Pressures, self.pressures.as_ref().map(Vec::len)),
+            (Field::SchemeDensities, self.scheme_densities.as_ref().map(Vec::len)),
             (Field::SmoothingLengths, Some(self.smoothing_lengths.len())),
             (Field::Ids, Some(self.ids.len())),
         ];
@@ -67,6 +68,9 @@ impl Snapshot {
         finite(path, &dataset_name(Field::InternalEnergies), self.internal_energies.iter().copied())?;
         if let Some(p) = &self.pressures {
             finite(path, &dataset_name(Field::Pressures), p.iter().copied())?;
+        }
+        if let Some(d) = &self.scheme_densities {
+            finite(path, &dataset_name(Field::SchemeDensities), d.iter().copied())?;
         }
         finite(path, &dataset_name(Field::SmoothingLengths), self.smoothing_lengths.iter().copied())?;
         Ok(())
@@ -170,6 +174,9 @@ impl Snapshot {
         if let Some(p) = &mut self.pressures {
             permute(p, &order);
         }
+        if let Some(d) = &mut self.scheme_densities {
+            permute(d, &order);
+        }
         permute(&mut self.smoothing_lengths, &order);
         permute(&mut self.ids, &order);
     }
@@ -226,10 +233,12 @@ pub(crate) fn fits_f32(snapshot: &Snapshot, path: &Path) -> Result<()> {
         }),
     };
     let pressures = snapshot.pressures.as_deref().unwrap_or_default();
+    let scheme_densities = snapshot.scheme_densities.as_deref().unwrap_or_default();
     check(Field::Velocities, &mut snapshot.velocities.iter().flatten().copied(), 3)?;
     check(Field::Masses, &mut snapshot.masses.iter().copied(), 1)?;
     check(Field::Densities, &mut snapshot.densities.iter().copied(), 1)?;
     check(Field::InternalEnergies, &mut snapshot.internal_energies.iter().copied(), 1)?;
     check(Field::Pressures, &mut pressures.iter().copied(), 1)?;
+    check(Field::SchemeDensities, &mut scheme_densities.iter().copied(), 1)?;
     check(Field::SmoothingLengths, &mut snapshot.smoothing_lengths.iter().copied(), 1)
 }

@@ -144,6 +144,9 @@ pub(crate) fn plan(snapshot: &Snapshot, options: &WriteOptions) -> FilePlan {
     if let Some(p) = &snapshot.pressures {
         datasets.push(DatasetPlan { name: "Pressures", shape: scalar.clone(), data: float(p.clone()) });
     }
+    if let Some(d) = &snapshot.scheme_densities {
+        datasets.push(DatasetPlan { name: "SchemeDensities", shape: scalar.clone(), data: float(d.clone()) });
+    }
     datasets.push(DatasetPlan {
         name: "SmoothingLengths",
         shape: scalar.clone(),

@@ -14,7 +14,7 @@
 //! | object | content |
 //! |---|---|
 //! | `Header` attributes | `BoxSize` (3 × f64), `Time` (\[f64; 1\]), `Dimension` (\[i32; 1\]), `NumPart_ThisFile` (7 × i64), `NumPart_Total` and `NumPart_Total_HighWord` (7 × u32, GADGET's split of a 64-bit count), `MassTable` (7 × f64, zeros: masses are per particle), `NumFilesPerSnapshot` (\[i32; 1\] = 1) |
-//! | `PartType0` datasets | `Coordinates` (N × 3, always f64), `Velocities` (N × 3), `Masses`, `Densities`, `InternalEnergies`, `Pressures`, `SmoothingLengths` (N; these six in the [`Precision`] asked for), `ParticleIDs` (N × u64) |
+//! | `PartType0` datasets | `Coordinates` (N × 3, always f64), `Velocities` (N × 3), `Masses`, `Densities`, `InternalEnergies`, `Pressures`, `SchemeDensities` (ours: the scheme's own density), `SmoothingLengths` (N; these seven in the [`Precision`] asked for), `ParticleIDs` (N × u64) |
 //! | `HydroScheme` attribute | `Kernel gamma` (\[f64; 1\]), when [`Snapshot::kernel_gamma`] is known |
 //! | `Parameters` attributes | [`Snapshot::metadata`], one attribute per key: a string, an f64 or an i64 scalar. SWIFT keeps its run-time parameters in this group too (as strings), so reading a SWIFT file gives them as metadata. |
 //!
@@ -162,6 +162,8 @@ pub enum Field {
     InternalEnergies,
     /// `Pressures` (ICs: `Pressure`).
     Pressures,
+    /// `SchemeDensities`: the density the scheme's own equations use (ours only).
+    SchemeDensities,
     /// `SmoothingLengths` (ICs: `SmoothingLength`).
     SmoothingLengths,
     /// `ParticleIDs`.
@@ -170,13 +172,14 @@ pub enum Field {
 
 impl Field {
     /// Every field, in the order they are written.
-    pub const ALL: [Field; 8] = [
+    pub const ALL: [Field; 9] = [
         Field::Positions,
         Field::Velocities,
         Field::Masses,
         Field::Densities,
         Field::InternalEnergies,
         Field::Pressures,
+        Field::SchemeDensities,
         Field::SmoothingLengths,
         Field::Ids,
     ];
@@ -191,6 +194,7 @@ impl Field {
             Field::Densities => &["Densities", "Density"],
             Field::InternalEnergies => &["InternalEnergies", "InternalEnergy"],
             Field::Pressures => &["Pressures", "Pressure"],
+            Field::SchemeDensities => &["SchemeDensities"],
             Field::SmoothingLengths => &["SmoothingLengths", "SmoothingLength"],
             Field::Ids => &["ParticleIDs"],
         }
@@ -236,6 +240,10 @@ pub struct Snapshot {
     /// Pressures P (`PartType0/Pressures`; SWIFT ICs: `Pressure`), `None` when the file has none
     /// (SWIFT initial conditions).
     pub pressures: Option<Vec<f64>>,
+    /// The density the scheme's own equations use (`PartType0/SchemeDensities`; our snapshots
+    /// only): y_i for SSPH-type schemes (equal to [`densities`](Self::densities)), m_i q_i/U_i
+    /// for DISPH-type ones (docs/equations.md §1). `None` when the file has none.
+    pub scheme_densities: Option<Vec<f64>>,
     /// Smoothing lengths h (`PartType0/SmoothingLengths`; SWIFT ICs: `SmoothingLength`), in the
     /// file's own convention: for a SWIFT file H = [`kernel_gamma`](Self::kernel_gamma) · h.
     pub smoothing_lengths: Vec<f64>,
@@ -262,6 +270,7 @@ impl Snapshot {
             densities: Vec::new(),
             internal_energies: Vec::new(),
             pressures: None,
+            scheme_densities: None,
             smoothing_lengths: Vec::new(),
             ids: Vec::new(),
             absent: BTreeSet::new(),

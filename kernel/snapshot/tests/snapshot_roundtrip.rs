@@ -34,6 +34,11 @@ fn hdf5_f32_fields_read_back_as_the_f32_rounded_input() {
     assert_bits("densities", &rounded(&s.densities), &back.densities);
     assert_bits("internal_energies", &rounded(&s.internal_energies), &back.internal_energies);
     assert_bits("pressures", &rounded(s.pressures.as_ref().unwrap()), back.pressures.as_ref().unwrap());
+    assert_bits(
+        "scheme_densities",
+        &rounded(s.scheme_densities.as_ref().unwrap()),
+        back.scheme_densities.as_ref().unwrap(),
+    );
     assert_bits("smoothing_lengths", &rounded(&s.smoothing_lengths), &back.smoothing_lengths);
     assert_eq!(back.ids, s.ids);
     assert_eq!(back.metadata, s.metadata);
@@ -86,9 +91,9 @@ fn csv_round_trip_keeps_values_header_and_metadata() {
         let text = std::fs::read_to_string(&path).unwrap();
         let header = text.lines().find(|l| !l.starts_with('#')).unwrap();
         let expected = match dim {
-            1 => "x,vx,rho,u,p,h,m,id",
-            2 => "x,y,vx,vy,rho,u,p,h,m,id",
-            _ => "x,y,z,vx,vy,vz,rho,u,p,h,m,id",
+            1 => "x,vx,rho,u,p,rho_scheme,h,m,id",
+            2 => "x,y,vx,vy,rho,u,p,rho_scheme,h,m,id",
+            _ => "x,y,z,vx,vy,vz,rho,u,p,rho_scheme,h,m,id",
         };
         assert_eq!(header, expected);
         assert!(text.contains("# dimension = "), "{text}");

@@ -14,7 +14,7 @@
 //! ```
 //!
 //! - **Header row**: the first line that is neither blank nor a comment names the columns, from
-//!   [`COLUMNS`] (`x,y,z,vx,vy,vz,rho,u,p,h,m,id`), in any order. Only `x` is required; a
+//!   [`COLUMNS`] (`x,y,z,vx,vy,vz,rho,u,p,rho_scheme,h,m,id`), in any order. Only `x` is required; a
 //!   repeated name is an error, an unknown name is ignored (its column is skipped).
 //! - **Comments**: lines starting with `#`. Those before the header row may be `# key = value`:
 //!   the reserved keys `time`, `dimension`, `box_size` (one or three comma-separated numbers) and
@@ -44,7 +44,7 @@ pub(crate) use read::parse;
 pub(crate) use write::render;
 
 /// The column names, in the order they are written.
-pub const COLUMNS: [&str; 12] = ["x", "y", "z", "vx", "vy", "vz", "rho", "u", "p", "h", "m", "id"];
+pub const COLUMNS: [&str; 13] = ["x", "y", "z", "vx", "vy", "vz", "rho", "u", "p", "rho_scheme", "h", "m", "id"];
 
 /// The comment keys that hold header values rather than metadata.
 pub const RESERVED_KEYS: [&str; 4] = ["time", "dimension", "box_size", "kernel_gamma"];

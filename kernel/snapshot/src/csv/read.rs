@@ -94,6 +94,7 @@ pub(crate) fn parse(text: &str, path: &Path) -> Result<Snapshot> {
     s.densities = take("rho", Some(Field::Densities));
     s.internal_energies = take("u", Some(Field::InternalEnergies));
     s.pressures = has("p").then(|| take("p", None));
+    s.scheme_densities = has("rho_scheme").then(|| take("rho_scheme", None));
     s.smoothing_lengths = take("h", Some(Field::SmoothingLengths));
     s.masses = take("m", Some(Field::Masses));
     if !(has("vx") || has("vy") || has("vz")) {

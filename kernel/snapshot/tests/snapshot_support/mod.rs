@@ -45,6 +45,7 @@ pub fn sample(dim: usize, n: usize) -> Snapshot {
         s.ids.push(((i * 7919) % n.max(1)) as u64 + 1);
     }
     s.pressures = Some(s.densities.iter().zip(&s.internal_energies).map(|(r, u)| 0.4 * r * u).collect());
+    s.scheme_densities = Some(s.densities.iter().map(|r| 1.5 * r).collect());
     s
 }
 
@@ -79,6 +80,10 @@ pub fn assert_identical(a: &Snapshot, b: &Snapshot) {
     assert_bits("masses", &a.masses, &b.masses);
     assert_bits("densities", &a.densities, &b.densities);
     assert_bits("internal_energies", &a.internal_energies, &b.internal_energies);
+    assert_eq!(a.scheme_densities.is_some(), b.scheme_densities.is_some(), "scheme densities present");
+    if let (Some(p), Some(q)) = (&a.scheme_densities, &b.scheme_densities) {
+        assert_bits("scheme_densities", p, q);
+    }
     assert_eq!(a.pressures.is_some(), b.pressures.is_some(), "pressures present");
     if let (Some(p), Some(q)) = (&a.pressures, &b.pressures) {
         assert_bits("pressures", p, q);
