@@ -4,8 +4,8 @@
 //! box (velocities and internal energies varied by ±10 % so that every Riemann problem is a
 //! real one), cubic spline with h = 1.2 × spacing (≈ 58 neighbours); the neighbour pairs and
 //! the density pass are computed once outside the timing; each iteration evaluates every
-//! pair's force once, as a force loop does. GDISPH is measured with its default solver (ANRS),
-//! the exact solver and HLLC, so that the cost of the Riemann solve per pair is visible.
+//! pair's force once, as a force loop does. GDISPH is measured with ANRS, the exact solver and
+//! HLLC, so that the cost of the Riemann solve per pair is visible.
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use gdisph_kernel::kernels::{CubicSpline, Kernel};

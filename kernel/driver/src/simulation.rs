@@ -172,6 +172,14 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         Ok(sim)
     }
 
+    /// One density pass and one force pass over every particle at the current state (what the
+    /// first event does), without kicks: the passes alone, for benchmarks
+    /// (`cargo bench -p gdisph-driver --bench passes`). Returns the pair evaluations.
+    pub fn evaluate_everybody(&mut self) -> Result<u64, DriverError> {
+        let all: Vec<u32> = (0..self.p.len() as u32).collect();
+        Ok(self.evaluate(&all)?.iter().map(|s| s.pairs).sum())
+    }
+
     /// The time of the last event.
     pub fn time(&self) -> f64 {
         self.line.time(self.now)
