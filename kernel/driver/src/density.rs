@@ -7,7 +7,7 @@ use crate::neighbours::Neighbours;
 use crate::smoothing::{SmoothingLength, Solved};
 use crate::state::Particles;
 use gdisph_kernel::kernels::Kernel;
-use gdisph_kernel::schemes::{DensitySum, Derived, GradientSum, Gradients, Pair, Particle, Scheme};
+use gdisph_kernel::schemes::{DensitySum, Derived, GradientSum, Gradients, Pair, Particle, Scheme, Weight};
 use gdisph_kernel::{Real, Vector};
 use rayon::prelude::*;
 
@@ -17,6 +17,24 @@ const GATHER_FACTOR: f64 = 1.25;
 
 /// A worker's reused buffers: the candidate neighbours (index, r_ij, r) and their (m_j, r).
 type Buffers<T, const D: usize> = (Vec<(usize, Vector<T, D>, T)>, Vec<(T, T)>);
+
+/// Adds particle j (i itself when `j == i`) at separation `d` to i's density sum, with i's
+/// state `me` (its h may differ from `work[i]`'s).
+#[inline(always)]
+fn add_to_sum<T: Real, const D: usize, K: Kernel<T, D>>(
+    kernel: &K,
+    weight: Weight,
+    work: &[Particle<T, D>],
+    (i, me): (usize, &Particle<T, D>),
+    (j, pair): (usize, &Pair<T, D>),
+    sum: &mut DensitySum<T>,
+) {
+    if j == i {
+        sum.add_self(kernel, weight.of(me), me);
+    } else {
+        sum.add_neighbour(kernel, weight.of(&work[j]), me, &work[j], pair);
+    }
+}
 
 /// What [`density_pass`] should collect besides h and the sums: the inactive pair partners of
 /// the active particles, for [`refresh_pass`].
@@ -48,6 +66,7 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
     type Solved3<T> = (T, Derived<T>, Vec<u32>);
     let results: Vec<Result<Solved3<T>, DriverError>> = {
         let (work, positions, ids) = (&p.work, &p.positions, &p.ids);
+        let inactive = |q: &HaloQuery<'_, T>, j: usize| !q.active[j];
         active
             .par_iter()
             .map_init(
@@ -94,23 +113,19 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
                         partners.extend(
                             candidates
                                 .iter()
-                                .filter(|&&(j, _, r)| !q.active[j] && (r < support || r < q.supports[j]))
+                                .filter(|&&(j, _, r)| inactive(&q, j) && (r < support || r < q.supports[j]))
                                 .map(|&(j, _, _)| j as u32),
                         );
                         // The large ones beyond the gather radius.
-                        neighbours.for_each_large_reaching(positions, q.supports, i, reach, |j| {
-                            if !q.active[j] {
+                        neighbours.for_each_large_reaching(positions, q.supports, i, reach, |j, _| {
+                            if inactive(&q, j) {
                                 partners.push(j as u32);
                             }
                         });
                     }
                     let mut sum = DensitySum::default();
                     for &(j, d, r) in candidates.iter() {
-                        if j == i {
-                            sum.add_self(kernel, weight.of(&me), &me);
-                        } else {
-                            sum.add_neighbour(kernel, weight.of(&work[j]), &me, &work[j], &Pair { r_ij: d, r });
-                        }
+                        add_to_sum(kernel, weight, work, (i, &me), (j, &Pair { r_ij: d, r }), &mut sum);
                     }
                     scheme
                         .finish_density(&me, &sum)
@@ -121,20 +136,15 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
             .collect()
     };
     let mut halo_set = Vec::new();
-    let mut seen = vec![false; if halo.is_some() { p.len() } else { 0 }];
     for (&i, r) in active.iter().zip(results) {
         let (h, d, partners) = r?;
         let i = i as usize;
         p.work[i].h = h;
         p.derived[i] = d;
-        for j in partners {
-            if !seen[j as usize] {
-                seen[j as usize] = true;
-                halo_set.push(j);
-            }
-        }
+        halo_set.extend(partners);
     }
     halo_set.sort_unstable();
+    halo_set.dedup();
     Ok(halo_set)
 }
 
@@ -188,11 +198,7 @@ pub fn refresh_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
                 let me = &work[i];
                 let mut sum = DensitySum::default();
                 neighbours.gather(positions, i, kernel.support_radius(me.h), |j, d| {
-                    if j == i {
-                        sum.add_self(kernel, weight.of(me), me);
-                    } else {
-                        sum.add_neighbour(kernel, weight.of(&work[j]), me, &work[j], &Pair::new(d));
-                    }
+                    add_to_sum(kernel, weight, work, (i, me), (j, &Pair::new(d)), &mut sum);
                 });
                 scheme.finish_density(me, &sum).map_err(|source| DriverError::Scheme { id: ids[i], source })
             })

@@ -122,8 +122,9 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
         self.grid.width()
     }
 
-    /// Calls `f(j)` for every "large" j ≠ i (support above [`small_reach`](Self::small_reach))
-    /// whose support reaches i, |r_ij| < H_j, and that lies beyond `h_i`.
+    /// Calls `f(j, r_ij)` for every "large" j ≠ i (support above
+    /// [`small_reach`](Self::small_reach)) whose support reaches i, |r_ij| < H_j, and that lies
+    /// at `h_i` or beyond.
     #[inline]
     pub fn for_each_large_reaching(
         &self,
@@ -131,14 +132,14 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
         supports: &[T],
         i: usize,
         h_i: T,
-        mut f: impl FnMut(usize),
+        mut f: impl FnMut(usize, Vector<T, D>),
     ) {
         if self.large_reach > T::zero() {
             let h2 = h_i * h_i;
             self.large.for_each_within(positions[i], self.large_reach, |j, d| {
                 let r2 = d.norm2();
                 if j != i && r2 >= h2 && r2 < supports[j] * supports[j] {
-                    f(j);
+                    f(j, d);
                 }
             });
         }
@@ -167,15 +168,7 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
                 f(j, d);
             }
         });
-        if self.large_reach > T::zero() {
-            self.large.for_each_within(positions[i], self.large_reach, |j, d| {
-                let r2 = d.norm2();
-                let h_j = supports[j];
-                if j != i && r2 >= h2 && r2 < h_j * h_j {
-                    f(j, d);
-                }
-            });
-        }
+        self.for_each_large_reaching(positions, supports, i, h_i, f);
     }
 }
 
