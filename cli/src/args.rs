@@ -48,6 +48,13 @@ pub fn non_negative(s: &str) -> Result<f64, String> {
     if x >= 0.0 { Ok(x) } else { Err(format!("'{s}' must not be negative")) }
 }
 
+/// A shard `K/N` of a command's work, numbered from 1: `--shard 1/2` and `--shard 2/2` are the
+/// two halves ([`gdisph_validation::shard`]); anything else (`0/2`, `3/2`, `1/0`) is an error,
+/// exit code 2.
+pub fn shard(s: &str) -> Result<gdisph_validation::shard::Shard, String> {
+    gdisph_validation::shard::Shard::parse(s).map_err(|e| e.to_string())
+}
+
 /// A spatial dimension: 1, 2 or 3.
 pub fn dimension(s: &str) -> Result<usize, String> {
     match s.trim() {

@@ -14,6 +14,7 @@ pub mod cmd;
 mod error;
 pub mod markdown;
 pub mod problem;
+pub mod ranks;
 
 pub use error::CliError;
 
@@ -100,6 +101,8 @@ where
 
 /// The binary's entry point: process arguments, stdout and stderr.
 pub fn main_from_env() -> ExitCode {
+    // Under an MPI launcher (the `mpi` feature), MPI lives until the command has returned.
+    let _mpi = ranks::init();
     let stdout = std::io::stdout();
     let stderr = std::io::stderr();
     let code = main_with(std::env::args_os(), &mut stdout.lock(), &mut stderr.lock());

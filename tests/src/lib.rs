@@ -58,3 +58,34 @@ pub fn scratch_dir(tag: &str) -> PathBuf {
     std::fs::create_dir_all(&dir).expect("creating a scratch folder");
     dir
 }
+
+/// A report's JSON with the timing fields removed (`threads`, `elapsed_s`, `cases_per_second`,
+/// `solves_per_second`, and `state.elapsed_s`): what a sharded, merged or MPI run must
+/// reproduce of the one-process run.
+pub fn untimed(text: &str) -> serde_json::Value {
+    let mut v: serde_json::Value = serde_json::from_str(text).expect("one JSON object");
+    let o = v.as_object_mut().expect("an object");
+    for k in ["threads", "elapsed_s", "cases_per_second", "solves_per_second"] {
+        o.remove(k);
+    }
+    if let Some(s) = o.get_mut("state").and_then(serde_json::Value::as_object_mut) {
+        s.remove("elapsed_s");
+    }
+    v
+}
+
+/// A study's Markdown without the last column of its tables (the wall time).
+pub fn without_wall_times(md: &str) -> String {
+    md.lines()
+        .map(|l| {
+            if l.starts_with('|') {
+                let mut cells: Vec<&str> = l.split('|').collect();
+                cells.remove(cells.len() - 2);
+                cells.join("|")
+            } else {
+                l.to_owned()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}

@@ -38,12 +38,8 @@ fn the_report_does_not_depend_on_the_thread_count() {
         let args = ["fuzz", "riemann", "--cases", "4000", "--seed", "9", "--precision", "both", "--json"];
         let out = gdisph(&[&args[..], &["--threads", threads]].concat());
         assert!(matches!(out.status.code(), Some(0 | 1)), "{}", stderr(&out));
-        let mut v: Value = serde_json::from_str(&stdout(&out)).expect("one JSON object");
-        let obj = v.as_object_mut().expect("an object");
-        for timing in ["threads", "elapsed_s", "cases_per_second", "solves_per_second"] {
-            obj.remove(timing);
-        }
-        v
+        // Without the timing fields, the state's elapsed time included.
+        gdisph_tests::untimed(&stdout(&out))
     };
     assert_eq!(run("1"), run("2"));
 }

@@ -15,4 +15,5 @@ pub mod analysis;
 pub mod checker;
 pub mod exact;
 pub mod fuzz;
+pub mod shard;
 pub mod study;

@@ -8,12 +8,14 @@
 use crate::CliError;
 use crate::cmd::plot::{COLOURS, FONT, draw_err, render_png};
 use crate::cmd::run::SchemeArgs;
+use crate::cmd::runs::{self, Failed, Job};
 use crate::problem::{ProblemArgs, ProblemName, RegionArgs};
 use clap::Args;
 use gdisph_driver::problems::Problem;
-use gdisph_driver::run::{Frame, run};
+use gdisph_driver::run::RunSpec;
 use gdisph_validation::analysis::fit::{ConvergenceFit, convergence_order};
-use gdisph_validation::checker::{self, Options, Quantity, Report};
+use gdisph_validation::checker::{Options, Quantity, Report};
+use gdisph_validation::study::{StudyError, run_validated};
 use plotters::prelude::*;
 use serde_json::{Map, Value, json};
 use std::io::Write;
@@ -53,6 +55,18 @@ pub struct ConvergeArgs {
     /// Also write a log-log plot of L1 against Δx with the fitted lines.
     #[arg(long)]
     pub plot: Option<PathBuf>,
+    /// Write each run's result here (`runs/nN.json`, its final frame `runs/nN.hdf5`, and
+    /// `shard.json`); needed with `--shard`.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Run only shard K of N (numbered from 1) of the resolutions (the i-th smallest belongs
+    /// to shard i mod N), writing their results under `--out`; merge with `--merge`.
+    #[arg(long, value_parser = crate::args::shard, value_name = "K/N")]
+    pub shard: Option<gdisph_validation::shard::Shard>,
+    /// Run nothing: fit and print from the `--out` folders of every shard of this convergence
+    /// study (the same flags), comma-separated.
+    #[arg(long, value_delimiter = ',', value_name = "DIR,...")]
+    pub merge: Vec<PathBuf>,
 }
 
 /// One resolution's result.
@@ -76,28 +90,31 @@ pub fn run_command(a: &ConvergeArgs, out: &mut dyn Write) -> Result<(), CliError
         return Err(CliError::input("kelvin-helmholtz has no exact solution to converge to"));
     }
     let options = Options { region: a.region.region(&base.problem)?, ..Options::default() };
+    let jobs: Vec<Job> = ns.iter().map(|&n| Job { label: format!("n{n}"), spec: RunSpec { n, ..base } }).collect();
+    let run_job = |job: &Job| {
+        let n = job.spec.n;
+        run_validated(&job.spec, &options, |_| {}).map_err(|e| {
+            let e = match e {
+                StudyError::Run(e) => match crate::cmd::run::run_error(e) {
+                    CliError::Input(m) => CliError::Input(format!("n = {n}: {m}")),
+                    CliError::Internal(m) => CliError::Internal(format!("n = {n}: {m}")),
+                    other => other,
+                },
+                StudyError::Check(e) => CliError::input(format!("n = {n}: {e}")),
+                StudyError::Mismatch(m) => CliError::CheckFailed(format!("n = {n}: {m}")),
+            };
+            Failed::of(&e)
+        })
+    };
+    let flags = (a.shard, &a.merge[..], a.out.as_deref());
+    let Some(outcomes) = runs::outcomes("converge", &jobs, &options, flags, out, run_job)? else {
+        return Ok(());
+    };
     let mut rows = Vec::new();
-    for &n in &ns {
-        let spec = gdisph_driver::run::RunSpec { n, ..base };
-        let mut last: Option<Frame> = None;
-        let summary = run(
-            &spec,
-            |f| {
-                last = Some(f.clone());
-                Ok(())
-            },
-            |_| {},
-        )
-        .map_err(|e| match crate::cmd::run::run_error(e) {
-            CliError::Input(m) => CliError::Input(format!("n = {n}: {m}")),
-            CliError::Internal(m) => CliError::Internal(format!("n = {n}: {m}")),
-            other => other,
-        })?;
-        let frame = last.ok_or_else(|| CliError::CheckFailed(format!("n = {n}: the run gave no frame")))?;
-        let snapshot = frame.to_snapshot(&spec.metadata(), spec.kernel);
-        let report = checker::validate(&snapshot, &spec.problem, &options)
-            .map_err(|e| CliError::input(format!("n = {n}: {e}")))?;
-        rows.push(Row { n, dx: 1.0 / n as f64, particles: summary.particles, report });
+    for outcome in outcomes {
+        let o = outcome.map_err(Failed::into_error)?;
+        let n = o.spec.n;
+        rows.push(Row { n, dx: 1.0 / n as f64, particles: o.summary.particles, report: o.report });
     }
     let dx: Vec<f64> = rows.iter().map(|r| r.dx).collect();
     let fits: Vec<(Quantity, Option<ConvergenceFit>)> = Quantity::ALL

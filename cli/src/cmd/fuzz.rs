@@ -29,6 +29,21 @@ pub struct FuzzArgs {
 pub enum FuzzTarget {
     /// Fuzz the Riemann solvers against the laws they must obey.
     Riemann(FuzzRiemannArgs),
+    /// Merge the JSON reports of the shards of one `fuzz riemann` run (`--shard K/N --json`)
+    /// into the report of the whole run.
+    Merge(FuzzMergeArgs),
+}
+
+/// Arguments of `gdisph fuzz merge`.
+#[derive(Debug, Args)]
+pub struct FuzzMergeArgs {
+    /// The shards' reports: files holding what `gdisph fuzz riemann --shard K/N --json` printed,
+    /// every shard of one run exactly once, in any order.
+    #[arg(required = true, value_name = "PART.json")]
+    pub parts: Vec<std::path::PathBuf>,
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// The precisions to fuzz in.
@@ -64,6 +79,11 @@ pub struct FuzzRiemannArgs {
     /// Print one JSON object instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// Check only shard K of N (numbered from 1) of the cases: a contiguous block of case
+    /// indices, so that the shards' `--json` reports merge (`gdisph fuzz merge`) into exactly
+    /// the unsharded report.
+    #[arg(long, value_parser = args::shard, value_name = "K/N")]
+    pub shard: Option<gdisph_validation::shard::Shard>,
     /// Stop after the batch of cases that ends after this many seconds.
     #[arg(long, value_parser = args::positive)]
     pub time_limit: Option<f64>,
@@ -193,8 +213,10 @@ fn print_json(
         "cases_per_second": report.cases as f64 / secs,
         "solves_per_second": report.solved() as f64 / secs,
         "time_limit_reached": report.time_limit_reached,
+        "shard": report.shard.to_string(),
         "solvers": solvers,
         "failure_list": failures.iter().map(|(s, f)| failure_json(s, f)).collect::<Vec<_>>(),
+        "state": crate::cmd::fuzz_state::state_json(report),
     });
     writeln!(out, "{}", serde_json::to_string(&v).map_err(CliError::input)?)?;
     Ok(())
@@ -323,14 +345,17 @@ fn run_riemann(a: &FuzzRiemannArgs, out: &mut dyn Write) -> Result<(), CliError>
     if a.invalid {
         return run_invalid(a, solvers, out);
     }
+    let ranks = crate::ranks::Ranks::current();
     let mut config = Config::new(a.seed, a.cases.unwrap_or(DEFAULT_CASES), precisions(a.precision));
+    config.shard = ranks.shard_of(a.shard)?;
     if let Some(t) = a.time_limit {
         config.time_limit = Some(
             Duration::try_from_secs_f64(t)
                 .map_err(|_| CliError::input(format!("--time-limit {t:?} is out of range")))?,
         );
     }
-    let total = config.cases * solvers.len() as u64 * config.precisions.names().len() as u64;
+    let slice = config.shard.range(config.cases);
+    let total = (slice.end - slice.start) * solvers.len() as u64 * config.precisions.names().len() as u64;
     let bar = std::io::stderr().is_terminal().then(|| {
         let pb = indicatif::ProgressBar::new(total);
         pb.set_style(
@@ -346,22 +371,21 @@ fn run_riemann(a: &FuzzRiemannArgs, out: &mut dyn Write) -> Result<(), CliError>
         done.fetch_add(n, Ordering::Relaxed);
     };
     let compare = config.precisions == Precisions::Both;
-    let (report, failures) = quietly(|| {
+    let report = quietly(|| {
         std::thread::scope(|scope| {
             let work = scope.spawn(|| {
                 pool.install(|| {
-                    let report = fuzz::run(solvers, &config, &progress);
-                    // Every kept failure, shrunk to the simplest problem that still breaks its law.
-                    let failures: Vec<(String, Failure)> = solvers
-                        .iter()
-                        .zip(&report.solvers)
-                        .flat_map(|(kind, r)| {
-                            r.failures()
-                                .map(|f| (r.name.clone(), fuzz::shrink(kind, a.seed, f, compare)))
-                                .collect::<Vec<_>>()
-                        })
-                        .collect();
-                    (report, failures)
+                    let mut report = fuzz::run(solvers, &config, &progress);
+                    // Every kept failure, shrunk to the simplest problem that still breaks its
+                    // law, in place: a shard's report then carries what the merge prints.
+                    for (kind, r) in solvers.iter().zip(&mut report.solvers) {
+                        for (_, t) in &mut r.tallies {
+                            for f in &mut t.kept {
+                                *f = fuzz::shrink(kind, a.seed, f, compare);
+                            }
+                        }
+                    }
+                    report
                 })
             });
             while !work.is_finished() {
@@ -376,10 +400,40 @@ fn run_riemann(a: &FuzzRiemannArgs, out: &mut dyn Write) -> Result<(), CliError>
     if let Some(pb) = &bar {
         pb.finish_and_clear();
     }
-    if a.json {
-        print_json(&report, &failures, threads, out)?;
+    let report = if ranks.is_parallel() {
+        // Each rank's report travels as the JSON a `--shard` run prints; rank 0 merges them
+        // as `gdisph fuzz merge` would, and alone prints.
+        let mut part = Vec::new();
+        print_json(&report, &kept_failures(&report), threads, &mut part)?;
+        let Some(parts) = ranks.gather(part)? else { return Ok(()) };
+        let mut threads_total = 0;
+        let mut reports = Vec::new();
+        for (rank, bytes) in parts.iter().enumerate() {
+            let name = format!("rank {rank}");
+            threads_total +=
+                serde_json::from_slice::<Value>(bytes).ok().and_then(|v| v["threads"].as_u64()).unwrap_or(0);
+            reports.push((name.clone(), crate::cmd::fuzz_state::parse_part(bytes, &name)?));
+        }
+        let merged = fuzz::merge::merge(reports).map_err(CliError::input)?;
+        return print_report(&merged, threads_total as usize, a.json, out);
     } else {
-        print_table(&report, &failures, threads, out)?;
+        report
+    };
+    print_report(&report, threads, a.json, out)
+}
+
+/// The kept (shrunk) failures of `report`, solver by solver, in precision then case order.
+fn kept_failures(report: &Report) -> Vec<(String, Failure)> {
+    report.solvers.iter().flat_map(|r| r.failures().map(|f| (r.name.clone(), f.clone()))).collect()
+}
+
+/// Prints `report` as JSON or a table; a broken law is exit code 1.
+fn print_report(report: &Report, threads: usize, json: bool, out: &mut dyn Write) -> Result<(), CliError> {
+    let failures = kept_failures(report);
+    if json {
+        print_json(report, &failures, threads, out)?;
+    } else {
+        print_table(report, &failures, threads, out)?;
     }
     let n = report.failures();
     if n > 0 {
@@ -392,5 +446,25 @@ fn run_riemann(a: &FuzzRiemannArgs, out: &mut dyn Write) -> Result<(), CliError>
 pub fn run(a: &FuzzArgs, out: &mut dyn Write) -> Result<(), CliError> {
     match &a.target {
         FuzzTarget::Riemann(r) => run_riemann(r, out),
+        FuzzTarget::Merge(m) => run_merge(m, out),
     }
+}
+
+/// `gdisph fuzz merge`: the shards' reports read, checked to be every shard of one run once,
+/// and merged ([`fuzz::merge::merge`]); printed as the unsharded run would have been. The
+/// threads are the shards' together, the elapsed time the longest shard's.
+fn run_merge(a: &FuzzMergeArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let mut parts = Vec::new();
+    let mut threads = 0;
+    for path in &a.parts {
+        let report = crate::cmd::fuzz_state::read_part(path)?;
+        threads += std::fs::read(path)
+            .ok()
+            .and_then(|b| serde_json::from_slice::<Value>(&b).ok())
+            .and_then(|v| v["threads"].as_u64())
+            .unwrap_or(0);
+        parts.push((path.display().to_string(), report));
+    }
+    let merged = fuzz::merge::merge(parts).map_err(CliError::input)?;
+    print_report(&merged, threads as usize, a.json, out)
 }

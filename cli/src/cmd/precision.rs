@@ -13,15 +13,19 @@
 
 use crate::CliError;
 use crate::cmd::plot::{Canvas, draw, map_grid};
+use crate::cmd::precision_state;
 use crate::cmd::run::SchemeArgs;
+use crate::cmd::runs::{self, Failed, Job};
 use crate::markdown::{Table, num};
 use crate::problem::{ProblemArgs, ProblemName, RegionArgs};
 use crate::{args, cmd};
 use clap::{Args, ValueEnum};
 use gdisph_driver::problems::Problem;
 use gdisph_validation::checker::{Options, Quantity};
+use gdisph_validation::shard::Shard;
 use gdisph_validation::study::precision::{
-    Difference, ErrorStats, KERNEL_MAGNITUDE_FLOOR, kernel_precision, riemann_precision, run_difference,
+    Difference, ErrorStats, KERNEL_MAGNITUDE_FLOOR, KernelPrecision, SolverPrecision, kernel_precision,
+    riemann_precision, run_difference,
 };
 use gdisph_validation::study::{Outcome, run_validated};
 use serde_json::{Value, json};
@@ -37,12 +41,15 @@ pub enum Target {
     Riemann,
     /// A test problem run in both precisions.
     Problem(ProblemName),
+    /// Merge the `--json` outputs of the shards of `precision kernels` or `precision riemann`.
+    Merge,
 }
 
 fn parse_target(s: &str) -> Result<Target, String> {
     match s {
         "kernels" => Ok(Target::Kernels),
         "riemann" => Ok(Target::Riemann),
+        "merge" => Ok(Target::Merge),
         _ => ProblemName::from_str(s, false)
             .map(Target::Problem)
             .map_err(|_| format!("'{s}': expected kernels, riemann or a problem (sod, strong-shock, sedov, ...)")),
@@ -57,9 +64,23 @@ fn parse_target(s: &str) -> Result<Target, String> {
 #[command(mut_arg("precision", |a| a.long("single-precision").hide(true)))]
 pub struct PrecisionArgs {
     /// `kernels`, `riemann`, or a problem: sod, strong-shock, riemann-problem flags, sedov,
-    /// pressure-equilibrium, kelvin-helmholtz.
+    /// pressure-equilibrium, kelvin-helmholtz; or `merge PART.json…`.
     #[arg(value_parser = parse_target)]
     pub target: Target,
+    /// `merge`: the `--json` outputs of every shard of one `precision kernels` or
+    /// `precision riemann` run.
+    #[arg(value_name = "PART.json")]
+    pub parts: Vec<PathBuf>,
+    /// Kernels and Riemann: only shard K of N (numbered from 1) of the sample points or cases
+    /// (a contiguous block); the shards' `--json` outputs merge with `precision merge`.
+    /// A problem: only shard K of N of its runs (run i, in the order 1D f32, 1D f64, 2D f32, …,
+    /// belongs to shard i mod N), written under `--out`; merge the folders with `--merge`.
+    #[arg(long, value_parser = args::shard, value_name = "K/N")]
+    pub shard: Option<Shard>,
+    /// A problem: run nothing, assemble the tables and figures from the `--out` folders of
+    /// every shard of this precision study (the same flags), comma-separated.
+    #[arg(long, value_delimiter = ',', value_name = "DIR,...")]
+    pub merge: Vec<PathBuf>,
     /// Problem parameters.
     #[command(flatten)]
     pub params: ProblemArgs,
@@ -88,15 +109,35 @@ pub struct PrecisionArgs {
 
 /// Runs `gdisph precision`.
 pub fn run(a: &PrecisionArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    // A shard's --out receives its runs and is created; otherwise it must exist.
     if let Some(dir) = &a.out
         && !dir.is_dir()
+        && a.shard.is_none()
     {
         return Err(CliError::input(format!("--out {}: not a folder", dir.display())));
     }
+    if (a.shard.is_some() || !a.merge.is_empty()) && matches!(a.target, Target::Merge) {
+        return Err(CliError::input("precision merge: --shard and --merge are for the other targets"));
+    }
+    if !a.parts.is_empty() && a.target != Target::Merge {
+        return Err(CliError::input(format!("unexpected argument '{}'", a.parts[0].display())));
+    }
+    let shard = a.shard.unwrap_or(Shard::WHOLE);
     let (name, text, json) = match a.target {
-        Target::Kernels => kernels(a.samples),
-        Target::Riemann => riemann(a.cases, a.seed),
-        Target::Problem(p) => problem(a, p)?,
+        Target::Kernels => {
+            kernels_report(&KernelRows { samples: a.samples, shard, rows: kernel_precision(a.samples, shard) })
+        }
+        Target::Riemann => riemann_report(&RiemannRows {
+            cases: a.cases,
+            seed: a.seed,
+            shard,
+            rows: riemann_precision(a.cases, a.seed, shard),
+        }),
+        Target::Problem(p) => match problem(a, p, out)? {
+            Some(r) => r,
+            None => return Ok(()),
+        },
+        Target::Merge => merge(&a.parts)?,
     };
     if a.json {
         writeln!(out, "{json}")?;
@@ -111,43 +152,67 @@ pub fn run(a: &PrecisionArgs, out: &mut dyn Write) -> Result<(), CliError> {
 }
 
 fn stats_json(s: &ErrorStats) -> Value {
-    json!({ "max": s.max, "p99": s.p99, "median": s.median, "samples": s.samples })
+    json!({ "max": s.max(), "p99": s.p99(), "median": s.median(), "samples": s.samples() })
 }
 
-fn kernels(samples: usize) -> (String, String, Value) {
-    let rows = kernel_precision(samples);
+/// The rows of `precision kernels` (of one shard, or merged).
+struct KernelRows {
+    samples: usize,
+    shard: Shard,
+    rows: Vec<KernelPrecision>,
+}
+
+/// The rows of `precision riemann` (of one shard, or merged).
+struct RiemannRows {
+    cases: u64,
+    seed: u64,
+    shard: Shard,
+    rows: Vec<SolverPrecision>,
+}
+
+fn kernels_report(k: &KernelRows) -> (String, String, Value) {
+    let (rows, samples) = (&k.rows, k.samples);
     let mut t = Table::new(["kernel", "D", "W max", "W median", "∇W max", "∇W median", "∂W/∂h max", "∂W/∂h median"]);
-    for r in &rows {
+    for r in rows {
         t.row([
             r.kernel.name().to_string(),
             r.dim.to_string(),
-            num(Some(r.w.max)),
-            num(Some(r.w.median)),
-            num(Some(r.gradient.max)),
-            num(Some(r.gradient.median)),
-            num(Some(r.dw_dh.max)),
-            num(Some(r.dw_dh.median)),
+            num(Some(r.w.max())),
+            num(Some(r.w.median())),
+            num(Some(r.gradient.max())),
+            num(Some(r.gradient.median())),
+            num(Some(r.dw_dh.max())),
+            num(Some(r.dw_dh.median())),
         ]);
     }
     let text = format!(
         "### Kernels: f32 against f64\n\n{}\nRelative error |f32 − f64|/|f64| over {} + 1 points q = r/H ∈ [0, 1] (h = 1, \
-         r along the diagonal), leaving out values below {KERNEL_MAGNITUDE_FLOOR:e} of the function's largest; \
-         f32's ε = {:.3e}.\n",
+         r along the diagonal){}, leaving out values below {KERNEL_MAGNITUDE_FLOOR:e} of the function's largest; \
+         medians to 12 % (the upper edge of their log bin), maxima exact; f32's ε = {:.3e}.\n",
         t.render(),
         samples,
+        shard_note(k.shard),
         f32::EPSILON
     );
     let json = json!({
+        "samples": samples,
+        "shard": k.shard.to_string(),
         "kernels": rows.iter().map(|r| json!({
             "kernel": r.kernel.name(), "dim": r.dim,
             "w": stats_json(&r.w), "gradient": stats_json(&r.gradient), "dw_dh": stats_json(&r.dw_dh),
-        })).collect::<Vec<_>>()
+        })).collect::<Vec<_>>(),
+        "state": precision_state::kernels_json(k.samples, k.shard, rows),
     });
     ("kernels".into(), text, json)
 }
 
-fn riemann(cases: u64, seed: u64) -> (String, String, Value) {
-    let rows = riemann_precision(cases, seed);
+/// ", shard K/N only" for a shard's report, nothing for the whole.
+fn shard_note(shard: Shard) -> String {
+    if shard.is_whole() { String::new() } else { format!(", shard {shard} only") }
+}
+
+fn riemann_report(r: &RiemannRows) -> (String, String, Value) {
+    let (rows, cases, seed) = (&r.rows, r.cases, r.seed);
     let mut t = Table::new([
         "solver",
         "p* cases",
@@ -159,36 +224,55 @@ fn riemann(cases: u64, seed: u64) -> (String, String, Value) {
         "u* max",
         "disagreements",
     ]);
-    for r in &rows {
+    for r in rows {
         t.row([
             r.solver.name().to_string(),
-            r.p_star.samples.to_string(),
-            num(Some(r.p_star.median)),
-            num(Some(r.p_star.p99)),
-            num(Some(r.p_star.max)),
-            num(Some(r.u_star.median)),
-            num(Some(r.u_star.p99)),
-            num(Some(r.u_star.max)),
+            r.p_star.samples().to_string(),
+            num(Some(r.p_star.median())),
+            num(Some(r.p_star.p99())),
+            num(Some(r.p_star.max())),
+            num(Some(r.u_star.median())),
+            num(Some(r.u_star.p99())),
+            num(Some(r.u_star.max())),
             r.disagreements.to_string(),
         ]);
     }
     let unrepresentable = rows.first().map_or(0, |r| r.unrepresentable);
     let text = format!(
         "### Riemann solvers: f32 against f64\n\n{}\n{cases} cases of the fuzzer's mix of distributions (seed \
-         {seed}; `gdisph_validation::fuzz`), drawn in f64 and rounded to f32 ({unrepresentable} do not survive the \
+         {seed}{}; `gdisph_validation::fuzz`), drawn in f64 and rounded to f32 ({unrepresentable} do not survive the \
          rounding and are left out); p*: |Δp*|/p* where p* is a normal f32 number, u*: |Δu*|/(|u*| + c_L + c_R); \
+         medians and 99th percentiles to 12 % (the upper edge of their log bin), maxima exact; \
          disagreements: one precision solved and the other did not. f32's ε = {:.3e}.\n",
         t.render(),
+        shard_note(r.shard),
         f32::EPSILON
     );
     let json = json!({
-        "cases": cases, "seed": seed, "unrepresentable": unrepresentable,
+        "cases": cases, "seed": seed, "shard": r.shard.to_string(), "unrepresentable": unrepresentable,
         "solvers": rows.iter().map(|r| json!({
             "solver": r.solver.name(), "p_star": stats_json(&r.p_star), "u_star": stats_json(&r.u_star),
             "disagreements": r.disagreements,
-        })).collect::<Vec<_>>()
+        })).collect::<Vec<_>>(),
+        "state": precision_state::riemann_json(cases, seed, r.shard, rows),
     });
     ("riemann".into(), text, json)
+}
+
+/// `gdisph precision merge`: the shards' `--json` outputs of one `precision kernels` or
+/// `precision riemann` run, every shard once, merged into the report of the whole run.
+fn merge(parts: &[PathBuf]) -> Result<(String, String, Value), CliError> {
+    if parts.is_empty() {
+        return Err(CliError::input("merge: give the shards' JSON files (PART.json…)"));
+    }
+    match precision_state::read_parts(parts)? {
+        precision_state::Merged::Kernels { samples, rows } => {
+            Ok(kernels_report(&KernelRows { samples, shard: Shard::WHOLE, rows }))
+        }
+        precision_state::Merged::Riemann { cases, seed, rows } => {
+            Ok(riemann_report(&RiemannRows { cases, seed, shard: Shard::WHOLE, rows }))
+        }
+    }
 }
 
 /// One dimension: the f32 and f64 runs and their difference.
@@ -198,27 +282,46 @@ struct Pair {
     difference: Vec<Difference>,
 }
 
-fn problem(a: &PrecisionArgs, name: ProblemName) -> Result<(String, String, Value), CliError> {
+/// A problem in both precisions; `None` on a process that prints nothing (a `--shard` run, an
+/// MPI rank other than 0).
+fn problem(
+    a: &PrecisionArgs,
+    name: ProblemName,
+    out: &mut dyn Write,
+) -> Result<Option<(String, String, Value)>, CliError> {
     let problem = a.params.problem(name)?;
     let dims = a.dims.clone().unwrap_or(match problem {
         Problem::PressureEquilibrium(_) | Problem::KelvinHelmholtz(_) => vec![2],
         _ => vec![1, 2, 3],
     });
-    let mut pairs = Vec::new();
+    let mut jobs = Vec::new();
     for &dim in &dims {
-        let mut runs = Vec::new();
         for precision in [args::Precision::F32, args::Precision::F64] {
             let mut r = a.run.clone();
             r.dim = Some(dim);
             r.precision = precision;
             let spec = r.spec(name, &a.params, 1)?;
-            let bar = cmd::run::ProgressBar::new(false);
-            let o = run_validated(&spec, &Options::default(), |p| bar.update(p))
-                .map_err(|e| CliError::CheckFailed(format!("{dim}D {}: {e}", spec.precision.name())))?;
-            bar.finish();
-            runs.push(o);
+            jobs.push(Job { label: format!("{dim}d-{}", precision.name()), spec });
         }
-        let [r32, r64]: [Outcome; 2] = runs.try_into().map_err(|_| CliError::input("two runs expected"))?;
+    }
+    let run_job = |job: &Job| {
+        let bar = cmd::run::ProgressBar::new(false);
+        let o = run_validated(&job.spec, &Options::default(), |p| bar.update(p))
+            .map_err(|e| Failed { code: 1, message: format!("{}D {}: {e}", job.spec.dim, job.spec.precision.name()) });
+        bar.finish();
+        o
+    };
+    let flags = (a.shard, &a.merge[..], a.out.as_deref());
+    let Some(outcomes) = runs::outcomes("precision", &jobs, &Options::default(), flags, out, run_job)? else {
+        return Ok(None);
+    };
+    let mut outcomes = outcomes.into_iter();
+    let mut pairs = Vec::new();
+    for &dim in &dims {
+        let (Some(r32), Some(r64)) = (outcomes.next(), outcomes.next()) else {
+            return Err(CliError::input("two runs expected"));
+        };
+        let (r32, r64) = (r32.map_err(Failed::into_error)?, r64.map_err(Failed::into_error)?);
         let difference =
             run_difference(&r32.snapshot, &r64.snapshot).map_err(|e| CliError::CheckFailed(format!("{dim}D: {e}")))?;
         pairs.push(Pair { dim, runs: [r32, r64], difference });
@@ -294,7 +397,7 @@ fn problem(a: &PrecisionArgs, name: ProblemName) -> Result<(String, String, Valu
             figure(dir, name, &problem, p)?;
         }
     }
-    Ok((name.name().to_string(), text, json))
+    Ok(Some((name.name().to_string(), text, json)))
 }
 
 /// The f32 and f64 final states of one dimension overlaid (maps side by side in 2D).

@@ -10,6 +10,7 @@ use crate::CliError;
 use crate::cmd;
 use crate::cmd::plot::{Canvas, draw, map_grid};
 use crate::cmd::run::SchemeArgs;
+use crate::cmd::runs::{self, Failed, Job};
 use crate::markdown::{Table, num};
 use crate::problem::{ProblemArgs, ProblemName, RegionArgs};
 use clap::Args;
@@ -54,9 +55,18 @@ pub struct StudyArgs {
     #[command(flatten)]
     pub region: RegionArgs,
     /// Also write PROBLEM.md (the table and the claims) and PROBLEM.png (the figure) in this
-    /// folder (created with any missing parents).
+    /// folder (created with any missing parents), and each run's result (`runs/SCHEME.json`,
+    /// its final frame `runs/SCHEME.hdf5`, and `shard.json`).
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Run only shard K of N (numbered from 1) of the schemes (scheme i belongs to shard
+    /// i mod N), writing their results under `--out`; merge the shards' folders with `--merge`.
+    #[arg(long, value_parser = crate::args::shard, value_name = "K/N")]
+    pub shard: Option<gdisph_validation::shard::Shard>,
+    /// Run nothing: assemble the table, the claims and the figure from the `--out` folders of
+    /// every shard of this study (the same flags), comma-separated.
+    #[arg(long, value_delimiter = ',', value_name = "DIR,...")]
+    pub merge: Vec<PathBuf>,
 }
 
 /// One scheme of a study: its label and how it is run.
@@ -119,16 +129,15 @@ pub struct Results {
     pub failures: Vec<(String, String)>,
 }
 
-/// Runs the study.
-pub fn entries(
+/// The runs of the study: one per scheme, labelled as the scheme.
+pub fn jobs(
     problem: ProblemName,
     params: &ProblemArgs,
     run: &SchemeArgs,
     schemes: &[StudyScheme],
     snapshots: usize,
-    options: &Options,
-) -> Result<Results, CliError> {
-    let mut results = Results { entries: Vec::new(), failures: Vec::new() };
+) -> Result<Vec<Job>, CliError> {
+    let mut jobs = Vec::new();
     for s in schemes {
         let mut r = run.clone();
         r.scheme = s.scheme;
@@ -136,13 +145,29 @@ pub fn entries(
         if s.no_viscosity {
             (r.alpha_av, r.beta_av) = (0.0, 0.0);
         }
-        let spec = r.spec(problem, params, snapshots)?;
-        let bar = cmd::run::ProgressBar::new(false);
-        let outcome = run_validated(&spec, options, |p| bar.update(p));
-        bar.finish();
-        match outcome.map_err(|e| e.to_string()).and_then(|o| figure(&o).map(|f| (o, f)).map_err(|e| e.to_string())) {
-            Ok((outcome, figure)) => results.entries.push(Entry { label: s.label.clone(), outcome, figure }),
-            Err(e) => results.failures.push((s.label.clone(), e)),
+        jobs.push(Job { label: s.label.clone(), spec: r.spec(problem, params, snapshots)? });
+    }
+    Ok(jobs)
+}
+
+/// Runs one scheme of the study (a run that fails is a result: its row says why).
+pub fn run_job(job: &Job, options: &Options) -> Result<gdisph_validation::study::Outcome, Failed> {
+    let bar = cmd::run::ProgressBar::new(false);
+    let outcome = run_validated(&job.spec, options, |p| bar.update(p));
+    bar.finish();
+    outcome.map_err(|e| Failed { code: 1, message: e.to_string() })
+}
+
+/// The study's rows from its runs' outcomes, in the order of the schemes.
+pub fn entries(
+    jobs: &[Job],
+    outcomes: Vec<Result<gdisph_validation::study::Outcome, Failed>>,
+) -> Result<Results, CliError> {
+    let mut results = Results { entries: Vec::new(), failures: Vec::new() };
+    for (job, outcome) in jobs.iter().zip(outcomes) {
+        match outcome.map_err(|f| f.message).and_then(|o| figure(&o).map(|f| (o, f)).map_err(|e| e.to_string())) {
+            Ok((outcome, figure)) => results.entries.push(Entry { label: job.label.clone(), outcome, figure }),
+            Err(e) => results.failures.push((job.label.clone(), e)),
         }
     }
     if results.entries.is_empty() {
@@ -244,7 +269,12 @@ pub fn run(a: &StudyArgs, out: &mut dyn Write) -> Result<(), CliError> {
         std::fs::create_dir_all(dir)
             .map_err(|e| CliError::input(format!("--out {}: cannot create the folder: {e}", dir.display())))?;
     }
-    let results = entries(a.problem, &a.params, &run, &schemes, snapshots, &options)?;
+    let jobs = jobs(a.problem, &a.params, &run, &schemes, snapshots)?;
+    let flags = (a.shard, &a.merge[..], a.out.as_deref());
+    let Some(outcomes) = runs::outcomes("study", &jobs, &options, flags, out, |j| run_job(j, &options))? else {
+        return Ok(());
+    };
+    let results = entries(&jobs, outcomes)?;
     let text = render(&problem, &results);
     let entries = &results.entries;
     write!(out, "{text}")?;

@@ -127,6 +127,7 @@
 pub mod cases;
 mod check;
 pub mod invalid;
+pub mod merge;
 mod stats;
 #[cfg(test)]
 mod tests;
@@ -135,6 +136,7 @@ pub use cases::{Case, Family};
 pub use check::{ETA, K_CONVERGENCE, K_PROBE, K_RESIDUAL, K_ROUND};
 pub use stats::{Failure, Histogram, KEEP_PER_LAW, Problem, Tally};
 
+use crate::shard::Shard;
 use check::{Found, Instances, Observed, Pick};
 use gdisph_kernel::Real;
 use gdisph_kernel::riemann::laws::{Law, Violation};
@@ -246,12 +248,15 @@ pub struct Config {
     pub time_limit: Option<Duration>,
     /// Cases per batch (the granularity of the time limit and the progress).
     pub batch: u64,
+    /// The slice of the `cases` cases this run checks ([`Shard::range`]: a contiguous
+    /// block); [`merge::merge`] puts the shards' reports back together.
+    pub shard: Shard,
 }
 
 impl Config {
     /// `cases` cases of `seed` in `precisions`, no time limit, batches of 2^16 cases.
     pub fn new(seed: u64, cases: u64, precisions: Precisions) -> Self {
-        Self { seed, cases, precisions, time_limit: None, batch: 1 << 16 }
+        Self { seed, cases, precisions, time_limit: None, batch: 1 << 16, shard: Shard::WHOLE }
     }
 }
 
@@ -286,8 +291,12 @@ impl SolverReport {
 pub struct Report {
     /// The seed.
     pub seed: u64,
-    /// Cases drawn (fewer than asked for if the time limit stopped the run).
+    /// Cases drawn (fewer than the shard's if the time limit stopped the run).
     pub cases: u64,
+    /// The cases of the whole run, every shard together ([`Config::cases`]).
+    pub requested: u64,
+    /// The shard this report covers ([`Shard::WHOLE`] for an unsharded or merged run).
+    pub shard: Shard,
     /// Whether the time limit stopped the run.
     pub time_limit_reached: bool,
     /// Wall-clock time of the run.
@@ -403,14 +412,15 @@ pub fn run<S: Solver>(solvers: &[S], config: &Config, progress: &(dyn Fn(u64) + 
             tallies: names.iter().map(|&n| (n, Tally::default())).collect(),
         })
         .collect();
-    let mut done = 0;
+    let slice = config.shard.range(config.cases);
+    let mut done = slice.start;
     let mut time_limit_reached = false;
-    while done < config.cases {
+    while done < slice.end {
         if config.time_limit.is_some_and(|limit| start.elapsed() >= limit) {
             time_limit_reached = true;
             break;
         }
-        let end = (done + config.batch.max(1)).min(config.cases);
+        let end = (done + config.batch.max(1)).min(slice.end);
         for (solver, report) in solvers.iter().zip(&mut reports) {
             for (name, tally) in &mut report.tallies {
                 let t = if *name == "f32" {
@@ -428,7 +438,15 @@ pub fn run<S: Solver>(solvers: &[S], config: &Config, progress: &(dyn Fn(u64) + 
             t.finish();
         }
     }
-    Report { seed: config.seed, cases: done, time_limit_reached, elapsed: start.elapsed(), solvers: reports }
+    Report {
+        seed: config.seed,
+        cases: done - slice.start,
+        requested: config.cases,
+        shard: config.shard,
+        time_limit_reached,
+        elapsed: start.elapsed(),
+        solvers: reports,
+    }
 }
 
 /// Checks one case with `solver` in `precision` (`"f32"` or `"f64"`; `compare`: also f32

@@ -66,6 +66,32 @@ impl Histogram {
         self.max
     }
 
+    /// How many of the numbers added were ≤ 0.
+    pub fn zeros(&self) -> u64 {
+        self.zeros
+    }
+
+    /// The non-empty bins as (bin, count): with [`zeros`](Self::zeros) and
+    /// [`max`](Self::max) the whole state, which a shard's report stores so that the merged
+    /// histogram is exactly that of one run ([`Histogram::from_parts`]).
+    pub fn occupied(&self) -> impl Iterator<Item = (usize, u64)> + '_ {
+        self.bins.iter().enumerate().filter(|(_, n)| **n > 0).map(|(b, n)| (b, *n))
+    }
+
+    /// The histogram of [`zeros`](Self::zeros), [`occupied`](Self::occupied) bins and
+    /// [`max`](Self::max); `None` for a bin beyond the last or a NaN maximum.
+    pub fn from_parts(zeros: u64, occupied: &[(usize, u64)], max: f64) -> Option<Histogram> {
+        let mut h = Histogram { zeros, count: zeros, max, ..Histogram::default() };
+        if max.is_nan() {
+            return None;
+        }
+        for &(b, n) in occupied {
+            *h.bins.get_mut(b)? += n;
+            h.count += n;
+        }
+        Some(h)
+    }
+
     /// The q-quantile (0 < q ≤ 1) to the bin's resolution: the upper edge of the bin that
     /// holds it (never above the maximum); 0 when empty.
     pub fn quantile(&self, q: f64) -> f64 {

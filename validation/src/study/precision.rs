@@ -6,6 +6,8 @@
 
 use super::StudyError;
 use crate::checker::Quantity;
+use crate::fuzz::Histogram;
+use crate::shard::Shard;
 use gdisph_kernel::kernels::{AnyKernel, Kernel, KernelKind};
 use gdisph_kernel::riemann::{AnySolver, RiemannSolver, Side, SolverKind, State};
 use gdisph_kernel::{IdealGas, Vector};
@@ -64,28 +66,48 @@ pub fn run_difference(a: &Snapshot, b: &Snapshot) -> Result<Vec<Difference>, Stu
     Ok(out)
 }
 
-/// The distribution of a relative error over samples.
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
+/// The distribution of a relative error over samples: the fuzzer's log-binned [`Histogram`]
+/// (exact count and maximum, quantiles to 10^(1/20) ≈ 12 %), so that the statistics of the
+/// shards of a study merge into exactly those of the whole ([`ErrorStats::merge`]).
+#[derive(Clone, Debug, PartialEq, Default)]
 pub struct ErrorStats {
-    /// The largest.
-    pub max: f64,
-    /// The median (the "typical" error).
-    pub median: f64,
-    /// The 99th percentile.
-    pub p99: f64,
-    /// Samples counted.
-    pub samples: usize,
+    /// The errors' histogram.
+    pub histogram: Histogram,
 }
 
 impl ErrorStats {
     /// The statistics of `errors` (NaN-free by construction of the callers).
-    pub fn of(mut errors: Vec<f64>) -> Self {
-        if errors.is_empty() {
-            return Self::default();
+    pub fn of(errors: impl IntoIterator<Item = f64>) -> Self {
+        let mut histogram = Histogram::default();
+        for e in errors {
+            histogram.add(e);
         }
-        errors.sort_by(f64::total_cmp);
-        let n = errors.len();
-        Self { max: errors[n - 1], median: errors[n / 2], p99: errors[(n * 99 / 100).min(n - 1)], samples: n }
+        Self { histogram }
+    }
+
+    /// Adds `other`'s samples.
+    pub fn merge(&mut self, other: &ErrorStats) {
+        self.histogram.merge(&other.histogram);
+    }
+
+    /// The largest error (exact).
+    pub fn max(&self) -> f64 {
+        self.histogram.max()
+    }
+
+    /// The median (the "typical" error), as the upper edge of its bin.
+    pub fn median(&self) -> f64 {
+        self.histogram.quantile(0.5)
+    }
+
+    /// The 99th percentile, as the upper edge of its bin.
+    pub fn p99(&self) -> f64 {
+        self.histogram.quantile(0.99)
+    }
+
+    /// Samples counted.
+    pub fn samples(&self) -> u64 {
+        self.histogram.count()
     }
 }
 
@@ -95,7 +117,7 @@ impl ErrorStats {
 pub const KERNEL_MAGNITUDE_FLOOR: f64 = 1e-6;
 
 /// One kernel in one dimension: the relative error of f32 against f64 over q = r/H ∈ [0, 1].
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct KernelPrecision {
     /// The kernel.
     pub kernel: KernelKind,
@@ -111,23 +133,35 @@ pub struct KernelPrecision {
 
 /// Every kernel in D = 1, 2, 3, sampled at `samples` + 1 evenly spaced q ∈ [0, 1] with h = 1
 /// (W is homogeneous in h, so h = 1 loses nothing), r along the diagonal (1, …, 1)/√D so that
-/// every component of ∇W is exercised.
-pub fn kernel_precision(samples: usize) -> Vec<KernelPrecision> {
+/// every component of ∇W is exercised; the points of `shard` only ([`Shard::range`] of the
+/// `samples` + 1 points), so that the shards' rows merge ([`merge_kernels`]) into the rows of
+/// every point.
+pub fn kernel_precision(samples: usize, shard: Shard) -> Vec<KernelPrecision> {
     let mut out = Vec::new();
     for kernel in KernelKind::ALL {
-        out.push(kernel_dim::<1>(kernel, samples));
-        out.push(kernel_dim::<2>(kernel, samples));
-        out.push(kernel_dim::<3>(kernel, samples));
+        out.push(kernel_dim::<1>(kernel, samples, shard));
+        out.push(kernel_dim::<2>(kernel, samples, shard));
+        out.push(kernel_dim::<3>(kernel, samples, shard));
     }
     out
 }
 
-fn kernel_dim<const D: usize>(kind: KernelKind, samples: usize) -> KernelPrecision {
+/// `into` with the samples of `from` added, row by row: the rows of two shards of one
+/// [`kernel_precision`] (same kernels and dimensions in the same order).
+pub fn merge_kernels(into: &mut [KernelPrecision], from: &[KernelPrecision]) {
+    for (a, b) in into.iter_mut().zip(from) {
+        a.w.merge(&b.w);
+        a.gradient.merge(&b.gradient);
+        a.dw_dh.merge(&b.dw_dh);
+    }
+}
+
+fn kernel_dim<const D: usize>(kind: KernelKind, samples: usize, shard: Shard) -> KernelPrecision {
     let k = AnyKernel::from(kind);
     let support = Kernel::<f64, D>::support_radius(&k, 1.0);
     let unit = 1.0 / (D as f64).sqrt();
-    let mut values: Vec<[(f64, f64); 3]> = Vec::with_capacity(samples + 1);
-    for s in 0..=samples.max(1) {
+    // |f32 − f64| and |f64| of W, ∇W and ∂W/∂h at point s.
+    let point = |s: usize| -> [(f64, f64); 3] {
         let r32 = (support * s as f64 / samples.max(1) as f64) as f32;
         let x32 = Vector::<f32, D>::new([(r32 as f64 * unit) as f32; D]);
         let x64 = x32.cast::<f64>();
@@ -140,23 +174,41 @@ fn kernel_dim<const D: usize>(kind: KernelKind, samples: usize) -> KernelPrecisi
         let g64 = Kernel::<f64, D>::gradient(&k, x64, r64, 1.0);
         let g = ((g32 - g64).norm(), g64.norm());
         let h = (Kernel::<f32, D>::dw_dh(&k, r32, 1.0) as f64, Kernel::<f64, D>::dw_dh(&k, r64, 1.0));
-        values.push([((w.0 - w.1).abs(), w.1.abs()), g, ((h.0 - h.1).abs(), h.1.abs())]);
+        [((w.0 - w.1).abs(), w.1.abs()), g, ((h.0 - h.1).abs(), h.1.abs())]
+    };
+    let points = samples.max(1) as u64 + 1;
+    // The floor is relative to each function's largest value over every point, whichever
+    // shard holds it, so every shard evaluates the f64 magnitudes everywhere (cheap beside
+    // the comparisons, which it makes on its own points only).
+    let mut scale = [0.0_f64; 3];
+    for s in 0..points as usize {
+        let x32 =
+            Vector::<f32, D>::new([((support * s as f64 / samples.max(1) as f64) as f32 as f64 * unit) as f32; D]);
+        let r64 = x32.norm() as f64;
+        let x64 = x32.cast::<f64>();
+        let m = [
+            Kernel::<f64, D>::w(&k, r64, 1.0).abs(),
+            Kernel::<f64, D>::gradient(&k, x64, r64, 1.0).norm(),
+            Kernel::<f64, D>::dw_dh(&k, r64, 1.0).abs(),
+        ];
+        for (a, b) in scale.iter_mut().zip(m) {
+            *a = a.max(b);
+        }
     }
+    let values: Vec<[(f64, f64); 3]> = shard.range(points).map(|s| point(s as usize)).collect();
     let stats = |f: usize| {
-        let scale = values.iter().fold(0.0_f64, |m, v| m.max(v[f].1));
         ErrorStats::of(
             values
                 .iter()
-                .filter(|v| v[f].1 > KERNEL_MAGNITUDE_FLOOR * scale && v[f].0.is_finite())
-                .map(|v| v[f].0 / v[f].1)
-                .collect(),
+                .filter(|v| v[f].1 > KERNEL_MAGNITUDE_FLOOR * scale[f] && v[f].0.is_finite())
+                .map(|v| v[f].0 / v[f].1),
         )
     };
     KernelPrecision { kernel: kind, dim: D, w: stats(0), gradient: stats(1), dw_dh: stats(2) }
 }
 
 /// One Riemann solver: the relative error of its f32 star state against its own f64 one.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct SolverPrecision {
     /// The solver.
     pub solver: SolverKind,
@@ -166,9 +218,9 @@ pub struct SolverPrecision {
     /// u* may vanish.
     pub u_star: ErrorStats,
     /// Cases where one precision answered and the other did not, or answered non-finite.
-    pub disagreements: usize,
+    pub disagreements: u64,
     /// Cases that do not survive the rounding to f32 (a value or sound speed out of its range).
-    pub unrepresentable: usize,
+    pub unrepresentable: u64,
 }
 
 /// Every solver on cases 0..`cases` of the fuzzer's seeded mix of distributions
@@ -176,8 +228,9 @@ pub struct SolverPrecision {
 /// rarefactions, near-vacuum, vacuum, cold, equal and nearly equal states, contacts, γ from
 /// 1.001 to 5), drawn in f64 and rounded to f32 (γ included); the f64 solve takes the rounded
 /// values. Both precisions solving without error is required of a case to count; an error in
-/// both (a documented overflow) is no disagreement.
-pub fn riemann_precision(cases: u64, seed: u64) -> Vec<SolverPrecision> {
+/// both (a documented overflow) is no disagreement. Only the cases of `shard` are solved
+/// ([`Shard::range`]); [`merge_riemann`] adds the shards' rows up.
+pub fn riemann_precision(cases: u64, seed: u64, shard: Shard) -> Vec<SolverPrecision> {
     struct Problem {
         gas: (IdealGas<f32>, IdealGas<f64>),
         left: (State<f32>, State<f64>),
@@ -197,8 +250,9 @@ pub fn riemann_precision(cases: u64, seed: u64) -> Vec<SolverPrecision> {
         };
         Some(Problem { gas: (g32, g64), left: pair(Side::Left, c.left)?, right: pair(Side::Right, c.right)? })
     };
-    let problems: Vec<Option<Problem>> = (0..cases).map(|k| round(&crate::fuzz::cases::case(seed, k))).collect();
-    let unrepresentable = problems.iter().filter(|p| p.is_none()).count();
+    let problems: Vec<Option<Problem>> =
+        shard.range(cases).map(|k| round(&crate::fuzz::cases::case(seed, k))).collect();
+    let unrepresentable = problems.iter().filter(|p| p.is_none()).count() as u64;
     SolverKind::ALL
         .iter()
         .map(|&kind| {
@@ -231,4 +285,15 @@ pub fn riemann_precision(cases: u64, seed: u64) -> Vec<SolverPrecision> {
             }
         })
         .collect()
+}
+
+/// `into` with the cases of `from` added, row by row: the rows of two shards of one
+/// [`riemann_precision`] (every solver, in the same order).
+pub fn merge_riemann(into: &mut [SolverPrecision], from: &[SolverPrecision]) {
+    for (a, b) in into.iter_mut().zip(from) {
+        a.p_star.merge(&b.p_star);
+        a.u_star.merge(&b.u_star);
+        a.disagreements += b.disagreements;
+        a.unrepresentable += b.unrepresentable;
+    }
 }
