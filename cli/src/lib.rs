@@ -62,8 +62,23 @@ pub enum Command {
     Fuzz(cmd::fuzz::FuzzArgs),
 }
 
+/// Whether `command` splits its work over MPI ranks ([`ranks`]); the others run on rank 0
+/// alone, the other ranks having nothing to do.
+fn splits_over_ranks(command: &Command) -> bool {
+    use cmd::fuzz::FuzzTarget;
+    match command {
+        Command::Study(_) | Command::Converge(_) => true,
+        Command::Precision(a) => matches!(a.target, cmd::precision::Target::Problem(_)),
+        Command::Fuzz(f) => matches!(&f.target, FuzzTarget::Riemann(r) if !r.invalid),
+        _ => false,
+    }
+}
+
 /// Runs the parsed command, writing its normal output to `out`.
 pub fn run(cli: Cli, out: &mut dyn Write) -> Result<(), CliError> {
+    if !ranks::Ranks::current().is_root() && !splits_over_ranks(&cli.command) {
+        return Ok(());
+    }
     match cli.command {
         Command::Kernel(a) => cmd::kernel::run(&a, out),
         Command::Riemann(a) => cmd::riemann::run(&a, out),

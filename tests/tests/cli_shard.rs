@@ -135,10 +135,12 @@ fn study_and_converge_shards_merge_to_the_one_process_study() {
     assert_eq!(without_wall_times(&md("merged")), without_wall_times(&md("whole")));
     let png = |sub: &str| std::fs::read(dir.join(sub).join("sod.png")).expect("sod.png");
     assert!(png("merged") == png("whole"), "the merged figure differs");
-    // The one-process study saved its runs as well, as machine-readable records.
-    let record: Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("whole/runs/disph.json")).unwrap()).unwrap();
+    // Each shard saved its runs as machine-readable records (disph is run 2: shard 2/2); the
+    // one-process study has nothing to merge and writes none.
+    let record = std::fs::read_to_string(dir.join("s2/runs/study-sod/disph.json")).expect("a record");
+    let record: Value = serde_json::from_str(&record).unwrap();
     assert_eq!(record["label"], "disph");
+    assert!(!dir.join("whole/runs").exists());
     // A merge missing a shard, or of another list of schemes, is refused.
     let e = refused(&[&study[..], &["--merge", &d("s1")]].concat());
     assert!(e.contains("shard 2/2 is missing"), "{e}");
@@ -163,7 +165,7 @@ fn study_and_converge_shards_merge_to_the_one_process_study() {
         "--merge",
         &format!("{},{}", d("s1"), d("s2")),
     ]);
-    assert!(e.contains("runs/gdisph.json") && e.contains("other problem, scheme or run flags"), "{e}");
+    assert!(e.contains("runs/study-sod/gdisph.json") && e.contains("`n: 50` in the run, `n: 60` asked for"), "{e}");
 
     let converge = ["converge", "sod", "--scheme", "gdisph", "--n", "40,80,160", "--json"];
     let whole = untimed(&run(&converge));

@@ -55,8 +55,8 @@ pub struct ConvergeArgs {
     /// Also write a log-log plot of L1 against Δx with the fitted lines.
     #[arg(long)]
     pub plot: Option<PathBuf>,
-    /// Write each run's result here (`runs/nN.json`, its final frame `runs/nN.hdf5`, and
-    /// `shard.json`); needed with `--shard`.
+    /// With `--shard` (or under MPI): write each run's result here
+    /// (`runs/converge-PROBLEM/nN.json`, its final frame `…/nN.hdf5`, and `…/shard.json`).
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Run only shard K of N (numbered from 1) of the resolutions (the i-th smallest belongs
@@ -107,7 +107,8 @@ pub fn run_command(a: &ConvergeArgs, out: &mut dyn Write) -> Result<(), CliError
         })
     };
     let flags = (a.shard, &a.merge[..], a.out.as_deref());
-    let Some(outcomes) = runs::outcomes("converge", &jobs, &options, flags, out, run_job)? else {
+    let key = format!("converge-{}", a.problem.name());
+    let Some(outcomes) = runs::outcomes(&key, &jobs, &options, flags, out, run_job)? else {
         return Ok(());
     };
     let mut rows = Vec::new();

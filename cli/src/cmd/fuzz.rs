@@ -343,6 +343,9 @@ fn run_riemann(a: &FuzzRiemannArgs, out: &mut dyn Write) -> Result<(), CliError>
     };
     let threads = pool.current_num_threads();
     if a.invalid {
+        if a.shard.is_some() {
+            return Err(CliError::input("--shard: not with --invalid (its fixed grid of inputs is not split)"));
+        }
         return run_invalid(a, solvers, out);
     }
     let ranks = crate::ranks::Ranks::current();

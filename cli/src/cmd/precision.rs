@@ -312,7 +312,8 @@ fn problem(
         o
     };
     let flags = (a.shard, &a.merge[..], a.out.as_deref());
-    let Some(outcomes) = runs::outcomes("precision", &jobs, &Options::default(), flags, out, run_job)? else {
+    let key = format!("precision-{}", name.name());
+    let Some(outcomes) = runs::outcomes(&key, &jobs, &Options::default(), flags, out, run_job)? else {
         return Ok(None);
     };
     let mut outcomes = outcomes.into_iter();

@@ -3,9 +3,10 @@
 //!
 //! A command lists its jobs (label and [`RunSpec`]) from its flags; [`execute`] runs those of
 //! one shard ([`Shard::owns`]: job i belongs to shard i mod N, since the runs' costs differ
-//! widely) into a [`Part`]: per job a record `runs/LABEL.json` (the run's summary, its output
-//! series, its peak heap, or why it failed) and its final frame `runs/LABEL.hdf5` (f64, bit for
-//! bit), and `shard.json` naming the shard. [`assemble`] takes the parts of every shard, checks
+//! widely) into a [`Part`] of the study `KEY` (`study-sod`, `converge-sod`, `precision-sod`, so
+//! that several studies can share one `--out`): per job a record `runs/KEY/LABEL.json` (the
+//! run's summary, its output series, its peak heap, or why it failed) and its final frame
+//! `runs/KEY/LABEL.hdf5` (f64, bit for bit), and `runs/KEY/shard.json` naming the shard. [`assemble`] takes the parts of every shard, checks
 //! that each job was run exactly once and with the spec the command asks for, re-validates each
 //! final frame and returns the outcomes in job order. A one-process run goes through the same
 //! records (in memory), so a merged study is the one-process study, wall times aside.
@@ -69,7 +70,7 @@ fn fingerprint(spec: &RunSpec, options: &Options) -> String {
 pub struct Part {
     /// Where it came from (a folder, an MPI rank), for errors.
     pub source: String,
-    /// File name (relative, `/`-separated) → contents.
+    /// File name (in `runs/KEY/`) → contents.
     pub files: BTreeMap<String, Vec<u8>>,
 }
 
@@ -77,11 +78,11 @@ pub struct Part {
 const INDEX: &str = "shard.json";
 
 impl Part {
-    /// The shard named in `shard.json`, the command that wrote it and the runs it holds.
+    /// The shard named in `shard.json`, the study whose runs it holds and their labels.
     fn index(&self) -> Result<(Shard, String, Vec<String>), CliError> {
         let bad = |e: String| CliError::input(format!("{}: {INDEX}: {e}", self.source));
         let bytes = self.files.get(INDEX).ok_or_else(|| {
-            CliError::input(format!("{}: no {INDEX} (not the --out of a sharded study run?)", self.source))
+            CliError::input(format!("{}: no {INDEX} (not the --out of a --shard run of this command?)", self.source))
         })?;
         let v: Value = serde_json::from_slice(bytes).map_err(|e| bad(e.to_string()))?;
         let shard = Shard::parse(text(&v["shard"], "shard").map_err(bad)?).map_err(|e| bad(e.to_string()))?;
@@ -89,17 +90,21 @@ impl Part {
         for (i, j) in array(&v["jobs"], "jobs").map_err(bad)?.iter().enumerate() {
             jobs.push(text(j, &format!("jobs[{i}]")).map_err(bad)?.to_owned());
         }
-        Ok((shard, text(&v["command"], "command").map_err(bad)?.to_owned(), jobs))
+        Ok((shard, text(&v["study"], "study").map_err(bad)?.to_owned(), jobs))
     }
 
-    /// Reads the part a shard wrote under `dir`: `shard.json` and `runs/*`.
-    pub fn read(dir: &Path) -> Result<Part, CliError> {
+    /// Reads the part of study `key` a shard wrote under `dir`: `runs/KEY/*`.
+    pub fn read(dir: &Path, key: &str) -> Result<Part, CliError> {
         let source = dir.display().to_string();
         let read =
             |p: &Path| std::fs::read(p).map_err(|e| CliError::input(format!("{}: cannot read: {e}", p.display())));
+        let runs = dir.join("runs").join(key);
+        if !runs.join(INDEX).is_file() {
+            return Err(CliError::input(format!(
+                "{source}: no runs/{key}/{INDEX} (not the --out of a --shard run of this command?)"
+            )));
+        }
         let mut files = BTreeMap::new();
-        files.insert(INDEX.to_owned(), read(&dir.join(INDEX))?);
-        let runs = dir.join("runs");
         let entries =
             std::fs::read_dir(&runs).map_err(|e| CliError::input(format!("{}: cannot read: {e}", runs.display())))?;
         for entry in entries {
@@ -107,18 +112,20 @@ impl Part {
             let name = entry.file_name().to_string_lossy().into_owned();
             // Temporary files of an interrupted atomic write start with a dot.
             if !name.starts_with('.') && (name.ends_with(".json") || name.ends_with(".hdf5")) {
-                files.insert(format!("runs/{name}"), read(&entry.path())?);
+                files.insert(name, read(&entry.path())?);
             }
         }
         Ok(Part { source, files })
     }
 
-    /// Writes the part under `dir` (created if missing), each file atomically.
-    pub fn write(&self, dir: &Path) -> Result<(), CliError> {
-        std::fs::create_dir_all(dir.join("runs"))
-            .map_err(|e| CliError::input(format!("--out {}: cannot create the folder: {e}", dir.display())))?;
+    /// Writes the part of study `key` under `dir/runs/KEY` (created if missing), each file
+    /// atomically.
+    pub fn write(&self, dir: &Path, key: &str) -> Result<(), CliError> {
+        let root = dir.join("runs").join(key);
+        std::fs::create_dir_all(&root)
+            .map_err(|e| CliError::input(format!("--out {}: cannot create the folder: {e}", root.display())))?;
         for (name, bytes) in &self.files {
-            crate::cmd::riemann::write_atomically(&dir.join(name), |f| Ok(f.write_all(bytes)?))?;
+            crate::cmd::riemann::write_atomically(&root.join(name), |f| Ok(f.write_all(bytes)?))?;
         }
         Ok(())
     }
@@ -155,10 +162,9 @@ impl Part {
     }
 }
 
-/// Runs the jobs of `shard` with `run_job` into a part of `command` (`study`, `converge`,
-/// `precision`).
+/// Runs the jobs of `shard` with `run_job` into a part of study `key`.
 pub fn execute(
-    command: &str,
+    key: &str,
     jobs: &[Job],
     shard: Shard,
     options: &Options,
@@ -179,7 +185,7 @@ pub fn execute(
                     .snapshot
                     .to_hdf5_bytes(&WriteOptions::default())
                     .map_err(|e| CliError::Internal(format!("{}: the final frame: {e}", job.label)))?;
-                part.files.insert(format!("runs/{}.hdf5", job.label), bytes);
+                part.files.insert(format!("{}.hdf5", job.label), bytes);
                 record["summary"] = json!({
                     "particles": o.summary.particles,
                     "wall_seconds": o.summary.wall_seconds,
@@ -193,9 +199,9 @@ pub fn execute(
             Err(f) => record["failed"] = json!({ "code": f.code, "message": f.message }),
         }
         let text = serde_json::to_vec_pretty(&record).map_err(CliError::input)?;
-        part.files.insert(format!("runs/{}.json", job.label), text);
+        part.files.insert(format!("{}.json", job.label), text);
     }
-    let index = json!({ "command": command, "shard": shard.to_string(), "jobs": owned });
+    let index = json!({ "study": key, "shard": shard.to_string(), "jobs": owned });
     part.files.insert(INDEX.into(), serde_json::to_vec_pretty(&index).map_err(CliError::input)?);
     Ok(part)
 }
@@ -224,29 +230,45 @@ fn outcome(job: &Job, record: &Value, frame: Option<&Vec<u8>>, options: &Options
         series.push(Sample { time: float(&x["time"], &format!("series[{i}].time"))?, mode_amplitude });
     }
     let peak_heap_bytes = record["peak_heap_bytes"].as_u64().map(|b| b as usize);
-    let bytes = frame.ok_or_else(|| format!("no final frame runs/{}.hdf5", job.label))?;
-    let snapshot = Snapshot::from_bytes(bytes).map_err(|e| format!("runs/{}.hdf5: {e}", job.label))?;
+    let bytes = frame.ok_or_else(|| format!("no final frame {}.hdf5", job.label))?;
+    let snapshot = Snapshot::from_bytes(bytes).map_err(|e| format!("{}.hdf5: {e}", job.label))?;
     let report = checker::validate(&snapshot, &job.spec.problem, options).map_err(|e| e.to_string())?;
     Ok(Outcome { spec: job.spec, summary, snapshot, report, series, peak_heap_bytes })
 }
 
-/// Every job's outcome (or why it failed), in job order, from the parts of every shard of one
-/// `command` with these `jobs` and `options`.
+/// Where two fingerprints first differ: a few words of each around it (`… n: 50, t_end …
+/// here, … n: 60, t_end … asked for`), so that the error says what mismatched.
+fn difference(got: &str, want: &str) -> String {
+    let mut at = got.bytes().zip(want.bytes()).position(|(a, b)| a != b).unwrap_or(got.len().min(want.len()));
+    // (Both agree before `at`, so one char boundary serves both.)
+    while !got.is_char_boundary(at) || !want.is_char_boundary(at) {
+        at -= 1;
+    }
+    let window = |s: &str| {
+        let start = s[..at.min(s.len())].rfind(['{', ',']).map_or(0, |i| i + 1);
+        let end = s[at.min(s.len())..].find([',', '}']).map_or(s.len(), |i| at + i);
+        s[start..end].trim().to_owned()
+    };
+    format!("`{}` in the run, `{}` asked for", window(got), window(want))
+}
+
+/// Every job's outcome (or why it failed), in job order, from the parts of every shard of the
+/// study `key` with these `jobs` and `options`.
 ///
-/// Errors (exit code 2, naming the folder): a part of another command, shards of different
+/// Errors (exit code 2, naming the folder): a part of another study, shards of different
 /// partitions, a shard missing or given twice, a job with no record or with two, a record
 /// whose run had another spec than the job's, a damaged record or frame.
 pub fn assemble(
-    command: &str,
+    key: &str,
     jobs: &[Job],
     parts: &[Part],
     options: &Options,
 ) -> Result<Vec<Result<Outcome, Failed>>, CliError> {
     let mut shards = Vec::new();
     for p in parts {
-        let (shard, cmd, held) = p.index()?;
-        if cmd != command {
-            return Err(CliError::input(format!("{}: written by `gdisph {cmd}`, not `gdisph {command}`", p.source)));
+        let (shard, study, held) = p.index()?;
+        if study != key {
+            return Err(CliError::input(format!("{}: holds the runs of {study}, not of {key}", p.source)));
         }
         // A shard of another list of runs (other schemes, resolutions or dimensions) would
         // cover the wrong runs even where the labels agree.
@@ -265,8 +287,9 @@ pub fn assemble(
     check_cover(&shards).map_err(CliError::input)?;
     let mut out = Vec::new();
     for job in jobs {
-        let name = format!("runs/{}.json", job.label);
-        let mut holders = parts.iter().filter(|p| p.files.contains_key(&name));
+        let name = format!("runs/{key}/{}.json", job.label);
+        let file = format!("{}.json", job.label);
+        let mut holders = parts.iter().filter(|p| p.files.contains_key(&file));
         let Some(part) = holders.next() else {
             let dirs: Vec<&str> = parts.iter().map(|p| p.source.as_str()).collect();
             return Err(CliError::input(format!("run {} is in none of {}", job.label, dirs.join(", "))));
@@ -278,19 +301,20 @@ pub fn assemble(
             )));
         }
         let bad = |e: String| CliError::input(format!("{}: {name}: {e}", part.source));
-        let record: Value = serde_json::from_slice(&part.files[&name]).map_err(|e| bad(e.to_string()))?;
+        let record: Value = serde_json::from_slice(&part.files[&file]).map_err(|e| bad(e.to_string()))?;
         let want = fingerprint(&job.spec, options);
-        if record["spec"].as_str() != Some(want.as_str()) {
+        let got = record["spec"].as_str().unwrap_or("");
+        if got != want {
             return Err(bad(format!(
-                "run with other problem, scheme or run flags than this command's ({} against {want})",
-                record["spec"]
+                "run with other problem, scheme or run flags than this command's: {}",
+                difference(got, &want)
             )));
         }
         out.push(if let Some(f) = record.get("failed") {
             let code = uint(&f["code"], "failed.code").map_err(bad)? as u8;
             Err(Failed { code, message: text(&f["message"], "failed.message").map_err(bad)?.to_owned() })
         } else {
-            let frame = part.files.get(&format!("runs/{}.hdf5", job.label));
+            let frame = part.files.get(&format!("{}.hdf5", job.label));
             Ok(outcome(job, &record, frame, options).map_err(bad)?)
         });
     }
@@ -298,11 +322,13 @@ pub fn assemble(
 }
 
 /// How a study command runs its jobs: from `--merge` folders, or this process's shard (the
-/// whole, a `--shard`, or an MPI rank's), the parts written to `out` and, under MPI, gathered
-/// on rank 0. `None` on a process that prints nothing: a `--shard` run (which writes its part
-/// and says so on `log`) or an MPI rank other than 0.
+/// whole, a `--shard`, or an MPI rank's). A `--shard` run writes its part under `out` (and
+/// says so on `log`); under MPI the parts are gathered on rank 0, which writes them under
+/// `out` as one part of the whole. A one-process study keeps its records in memory (it has
+/// nothing to merge), but goes through them all the same. `None` on a process that prints
+/// nothing: a `--shard` run or an MPI rank other than 0.
 pub fn outcomes(
-    command: &str,
+    key: &str,
     jobs: &[Job],
     options: &Options,
     flags: (Option<Shard>, &[PathBuf], Option<&Path>),
@@ -314,23 +340,25 @@ pub fn outcomes(
         if shard_flag.is_some() {
             return Err(CliError::input("--merge: not with --shard (a merge runs nothing)"));
         }
-        let parts = merge.iter().map(|d| Part::read(d)).collect::<Result<Vec<_>, _>>()?;
-        return assemble(command, jobs, &parts, options).map(Some);
+        if !crate::ranks::Ranks::current().is_root() {
+            return Ok(None);
+        }
+        let parts = merge.iter().map(|d| Part::read(d, key)).collect::<Result<Vec<_>, _>>()?;
+        return assemble(key, jobs, &parts, options).map(Some);
     }
     let ranks = crate::ranks::Ranks::current();
     let shard = ranks.shard_of(shard_flag)?;
     if !shard.is_whole() && !ranks.is_parallel() && out.is_none() {
         return Err(CliError::input("--shard: give --out DIR for the shard's runs (merged later with --merge)"));
     }
-    let part = execute(command, jobs, shard, options, run_job)?;
+    let part = execute(key, jobs, shard, options, run_job)?;
     if let Some(dir) = out
+        && !shard.is_whole()
         && !ranks.is_parallel()
     {
-        part.write(dir)?;
-    }
-    if !shard.is_whole() && !ranks.is_parallel() {
-        let dir = out.map_or(String::new(), |d| d.display().to_string());
-        writeln!(log, "shard {shard}: runs written to {dir}; merge every shard's folder with --merge")?;
+        part.write(dir, key)?;
+        let at = dir.join("runs").join(key);
+        writeln!(log, "shard {shard}: runs written to {}; merge every shard's --out with --merge", at.display())?;
         return Ok(None);
     }
     let Some(all) = ranks.gather(part.to_bytes())? else { return Ok(None) };
@@ -349,9 +377,10 @@ pub fn outcomes(
                 .files
                 .extend(p.files.iter().filter(|(k, _)| k.as_str() != INDEX).map(|(k, v)| (k.clone(), v.clone())));
         }
-        let index = json!({ "command": command, "shard": Shard::WHOLE.to_string(), "jobs": jobs.iter().map(|j| &j.label).collect::<Vec<_>>() });
+        let labels: Vec<&str> = jobs.iter().map(|j| j.label.as_str()).collect();
+        let index = json!({ "study": key, "shard": Shard::WHOLE.to_string(), "jobs": labels });
         whole.files.insert(INDEX.into(), serde_json::to_vec_pretty(&index).map_err(CliError::input)?);
-        whole.write(dir)?;
+        whole.write(dir, key)?;
     }
-    assemble(command, jobs, &parts, options).map(Some)
+    assemble(key, jobs, &parts, options).map(Some)
 }

@@ -55,8 +55,9 @@ pub struct StudyArgs {
     #[command(flatten)]
     pub region: RegionArgs,
     /// Also write PROBLEM.md (the table and the claims) and PROBLEM.png (the figure) in this
-    /// folder (created with any missing parents), and each run's result (`runs/SCHEME.json`,
-    /// its final frame `runs/SCHEME.hdf5`, and `shard.json`).
+    /// folder (created with any missing parents); with `--shard` (or under MPI) each run's
+    /// result: `runs/study-PROBLEM/SCHEME.json`, its final frame `…/SCHEME.hdf5`, and
+    /// `…/shard.json`.
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Run only shard K of N (numbered from 1) of the schemes (scheme i belongs to shard
@@ -271,7 +272,8 @@ pub fn run(a: &StudyArgs, out: &mut dyn Write) -> Result<(), CliError> {
     }
     let jobs = jobs(a.problem, &a.params, &run, &schemes, snapshots)?;
     let flags = (a.shard, &a.merge[..], a.out.as_deref());
-    let Some(outcomes) = runs::outcomes("study", &jobs, &options, flags, out, |j| run_job(j, &options))? else {
+    let key = format!("study-{}", a.problem.name());
+    let Some(outcomes) = runs::outcomes(&key, &jobs, &options, flags, out, |j| run_job(j, &options))? else {
         return Ok(());
     };
     let results = entries(&jobs, outcomes)?;
