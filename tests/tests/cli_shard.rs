@@ -2,8 +2,10 @@
 //! for K = 1 … N, merged by `gdisph fuzz merge`, equals the unsharded JSON field for field with
 //! the timing fields removed (the acceptance command, and a run in both precisions
 //! whose f32 findings exercise the merge of kept, shrunk failures); the same for
-//! `gdisph precision riemann` and `precision kernels`. Parts of other runs, a missing shard and
-//! an overlapping one are refused with exit code 2 and the file named.
+//! `gdisph precision riemann` and `precision kernels`; a study and a convergence study merged
+//! with `--merge` from two shards' `--out` folders give the one-process table, claims, figure
+//! and JSON (wall times aside). Parts of other runs, a missing shard and an overlapping one are
+//! refused with exit code 2 and the file named.
 
 use gdisph_tests::{gdisph, stderr, stdout, untimed, without_wall_times};
 use serde_json::Value;
@@ -38,12 +40,12 @@ fn shards(dir: &Path, args: &[&str], n: usize) -> Vec<String> {
         .collect()
 }
 
-fn fuzz_shards_merge_to_the_whole(name: &str, args: &[&str]) {
+fn fuzz_shards_merge_to_the_whole(name: &str, args: &[&str], n: usize) {
     let dir = scratch(name);
     let whole = untimed(&run(args));
-    let parts = shards(&dir, args, 3);
+    let parts = shards(&dir, args, n);
     let part: Value = serde_json::from_str(&std::fs::read_to_string(&parts[1]).unwrap()).unwrap();
-    assert_eq!(part["shard"], "2/3");
+    assert_eq!(part["shard"], format!("2/{n}"));
     let mut merge = vec!["fuzz", "merge", "--json"];
     // In another order than the shards': the merge does not depend on it.
     merge.extend(parts.iter().rev().map(String::as_str));
@@ -56,10 +58,10 @@ fn fuzz_shards_merge_to_the_whole(name: &str, args: &[&str]) {
 
 #[test]
 fn fuzz_shards_merge_to_the_unsharded_report() {
-    fuzz_shards_merge_to_the_whole(
-        "fuzz-f64",
-        &["fuzz", "riemann", "--solver", "all", "--cases", "200000", "--seed", "11", "--json"],
-    );
+    // The acceptance command, in two shards and in three.
+    let args = ["fuzz", "riemann", "--solver", "all", "--cases", "200000", "--seed", "11", "--json"];
+    fuzz_shards_merge_to_the_whole("fuzz-f64-2", &args, 2);
+    fuzz_shards_merge_to_the_whole("fuzz-f64-3", &args, 3);
 }
 
 #[test]
@@ -67,6 +69,7 @@ fn fuzz_shards_in_both_precisions_merge_failures_too() {
     fuzz_shards_merge_to_the_whole(
         "fuzz-both",
         &["fuzz", "riemann", "--cases", "20000", "--seed", "9", "--precision", "both", "--json", "--threads", "1"],
+        3,
     );
 }
 

@@ -403,26 +403,30 @@ fn run_riemann(a: &FuzzRiemannArgs, out: &mut dyn Write) -> Result<(), CliError>
     if let Some(pb) = &bar {
         pb.finish_and_clear();
     }
-    let report = if ranks.is_parallel() {
+    if ranks.is_parallel() {
         // Each rank's report travels as the JSON a `--shard` run prints; rank 0 merges them
-        // as `gdisph fuzz merge` would, and alone prints.
+        // as `gdisph fuzz merge` does, and alone prints.
         let mut part = Vec::new();
         print_json(&report, &kept_failures(&report), threads, &mut part)?;
         let Some(parts) = ranks.gather(part)? else { return Ok(()) };
-        let mut threads_total = 0;
-        let mut reports = Vec::new();
-        for (rank, bytes) in parts.iter().enumerate() {
-            let name = format!("rank {rank}");
-            threads_total +=
-                serde_json::from_slice::<Value>(bytes).ok().and_then(|v| v["threads"].as_u64()).unwrap_or(0);
-            reports.push((name.clone(), crate::cmd::fuzz_state::parse_part(bytes, &name)?));
-        }
-        let merged = fuzz::merge::merge(reports).map_err(CliError::input)?;
-        return print_report(&merged, threads_total as usize, a.json, out);
-    } else {
-        report
-    };
+        let named = parts.into_iter().enumerate().map(|(rank, bytes)| (format!("rank {rank}"), bytes));
+        let (merged, threads) = merge_parts(named)?;
+        return print_report(&merged, threads, a.json, out);
+    }
     print_report(&report, threads, a.json, out)
+}
+
+/// The merge of the shards' JSON reports `parts` (each named by its source, for errors) and
+/// their threads together: the one path of `gdisph fuzz merge` and the MPI reduction.
+fn merge_parts(parts: impl Iterator<Item = (String, Vec<u8>)>) -> Result<(Report, usize), CliError> {
+    let mut reports = Vec::new();
+    let mut threads = 0;
+    for (name, bytes) in parts {
+        threads += serde_json::from_slice::<Value>(&bytes).ok().and_then(|v| v["threads"].as_u64()).unwrap_or(0);
+        reports.push((name.clone(), crate::cmd::fuzz_state::parse_part(&bytes, &name)?));
+    }
+    let merged = fuzz::merge::merge(reports).map_err(CliError::input)?;
+    Ok((merged, threads as usize))
 }
 
 /// The kept (shrunk) failures of `report`, solver by solver, in precision then case order.
@@ -458,16 +462,11 @@ pub fn run(a: &FuzzArgs, out: &mut dyn Write) -> Result<(), CliError> {
 /// threads are the shards' together, the elapsed time the longest shard's.
 fn run_merge(a: &FuzzMergeArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let mut parts = Vec::new();
-    let mut threads = 0;
     for path in &a.parts {
-        let report = crate::cmd::fuzz_state::read_part(path)?;
-        threads += std::fs::read(path)
-            .ok()
-            .and_then(|b| serde_json::from_slice::<Value>(&b).ok())
-            .and_then(|v| v["threads"].as_u64())
-            .unwrap_or(0);
-        parts.push((path.display().to_string(), report));
+        let name = path.display().to_string();
+        let bytes = std::fs::read(path).map_err(|e| CliError::input(format!("{name}: cannot read: {e}")))?;
+        parts.push((name, bytes));
     }
-    let merged = fuzz::merge::merge(parts).map_err(CliError::input)?;
-    print_report(&merged, threads as usize, a.json, out)
+    let (merged, threads) = merge_parts(parts.into_iter())?;
+    print_report(&merged, threads, a.json, out)
 }

@@ -269,13 +269,6 @@ pub fn report_from(v: &Value) -> Result<Report, String> {
     })
 }
 
-/// Reads the report of one part: a file holding the JSON `gdisph fuzz riemann --json` wrote.
-pub fn read_part(path: &std::path::Path) -> Result<Report, CliError> {
-    let name = path.display();
-    let bytes = std::fs::read(path).map_err(|e| CliError::input(format!("{name}: cannot read: {e}")))?;
-    parse_part(&bytes, &name.to_string())
-}
-
 /// The report of one part from its JSON bytes; `name` (a file, an MPI rank) prefixes errors.
 pub fn parse_part(bytes: &[u8], name: &str) -> Result<Report, CliError> {
     let v: Value =
