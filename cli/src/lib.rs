@@ -68,7 +68,7 @@ fn splits_over_ranks(command: &Command) -> bool {
     use cmd::fuzz::FuzzTarget;
     match command {
         Command::Study(_) | Command::Converge(_) => true,
-        Command::Precision(a) => matches!(a.target, cmd::precision::Target::Problem(_)),
+        Command::Precision(a) => !matches!(a.target, cmd::precision::Target::Merge),
         Command::Fuzz(f) => matches!(&f.target, FuzzTarget::Riemann(r) if !r.invalid),
         _ => false,
     }

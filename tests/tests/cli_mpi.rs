@@ -1,6 +1,6 @@
 //! `mpirun -n 2 gdisph …` (the CLI built with `--features mpi`) gives the one-process result:
-//! the fuzz report of the acceptance command field for field apart from timings, and a
-//! study's table apart from wall times.
+//! the fuzz report of the acceptance command field for field apart from timings, the
+//! `precision riemann` report, and a study's table apart from wall times.
 //!
 //! The MPI binary is named by `GDISPH_MPI_BIN` (CI builds it with
 //! `cargo build -p gdisph --features mpi` into the one target directory and copies it aside,
@@ -39,6 +39,9 @@ fn two_ranks_give_the_one_process_results() {
     let ranks = mpirun(&bin, &fuzz);
     assert_eq!(ranks.lines().count(), 1, "rank 0 alone prints: {ranks}");
     assert_eq!(untimed(&ranks), untimed(&one_process(&fuzz)));
+
+    let precision = ["precision", "riemann", "--cases", "20000", "--seed", "4", "--json"];
+    assert_eq!(untimed(&mpirun(&bin, &precision)), untimed(&one_process(&precision)));
 
     let study = ["study", "sod", "--schemes", "gdisph,disph,ssph", "--n", "50"];
     assert_eq!(without_wall_times(&mpirun(&bin, &study)), without_wall_times(&one_process(&study)));

@@ -59,8 +59,9 @@ pub struct ConvergeArgs {
     /// (`runs/converge-PROBLEM/nN.json`, its final frame `…/nN.hdf5`, and `…/shard.json`).
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Run only shard K of N (numbered from 1) of the resolutions (the i-th smallest belongs
-    /// to shard i mod N), writing their results under `--out`; merge with `--merge`.
+    /// Run only shard K of N (numbered from 1) of the resolutions (the i-th smallest, counted
+    /// from 0, belongs to shard i mod N + 1), writing their results under `--out`; merge with
+    /// `--merge`.
     #[arg(long, value_parser = crate::args::shard, value_name = "K/N")]
     pub shard: Option<gdisph_validation::shard::Shard>,
     /// Run nothing: fit and print from the `--out` folders of every shard of this convergence

@@ -73,8 +73,9 @@ pub struct PrecisionArgs {
     pub parts: Vec<PathBuf>,
     /// Kernels and Riemann: only shard K of N (numbered from 1) of the sample points or cases
     /// (a contiguous block); the shards' `--json` outputs merge with `precision merge`.
-    /// A problem: only shard K of N of its runs (run i, in the order 1D f32, 1D f64, 2D f32, …,
-    /// belongs to shard i mod N), written under `--out`; merge the folders with `--merge`.
+    /// A problem: only shard K of N of its runs (run i, counted from 0 in the order 1D f32,
+    /// 1D f64, 2D f32, …, belongs to shard i mod N + 1), written under `--out`; merge the
+    /// folders with `--merge`.
     #[arg(long, value_parser = args::shard, value_name = "K/N")]
     pub shard: Option<Shard>,
     /// A problem: run nothing, assemble the tables and figures from the `--out` folders of
@@ -122,7 +123,13 @@ pub fn run(a: &PrecisionArgs, out: &mut dyn Write) -> Result<(), CliError> {
     if !a.parts.is_empty() && a.target != Target::Merge {
         return Err(CliError::input(format!("unexpected argument '{}'", a.parts[0].display())));
     }
-    let shard = a.shard.unwrap_or(Shard::WHOLE);
+    // Under MPI the ranks are the shards of the samples or cases; a problem's runs are split
+    // by `runs::outcomes`.
+    let ranks = crate::ranks::Ranks::current();
+    let shard = match a.target {
+        Target::Kernels | Target::Riemann => ranks.shard_of(a.shard)?,
+        _ => a.shard.unwrap_or(Shard::WHOLE),
+    };
     let (name, text, json) = match a.target {
         Target::Kernels => {
             kernels_report(&KernelRows { samples: a.samples, shard, rows: kernel_precision(a.samples, shard) })
@@ -138,6 +145,15 @@ pub fn run(a: &PrecisionArgs, out: &mut dyn Write) -> Result<(), CliError> {
             None => return Ok(()),
         },
         Target::Merge => merge(&a.parts)?,
+    };
+    let (name, text, json) = if ranks.is_parallel() && matches!(a.target, Target::Kernels | Target::Riemann) {
+        // Each rank's JSON, with its state, gathered and merged on rank 0 as `precision merge`
+        // merges files.
+        let Some(parts) = ranks.gather(json.to_string().into_bytes())? else { return Ok(()) };
+        let named = parts.into_iter().enumerate().map(|(rank, b)| (format!("rank {rank}"), b)).collect();
+        report_of(precision_state::merge_parts(named)?)
+    } else {
+        (name, text, json)
     };
     if a.json {
         writeln!(out, "{json}")?;
@@ -265,12 +281,17 @@ fn merge(parts: &[PathBuf]) -> Result<(String, String, Value), CliError> {
     if parts.is_empty() {
         return Err(CliError::input("merge: give the shards' JSON files (PART.json…)"));
     }
-    match precision_state::read_parts(parts)? {
+    Ok(report_of(precision_state::read_parts(parts)?))
+}
+
+/// The report of merged rows, as the unsharded run prints it.
+fn report_of(merged: precision_state::Merged) -> (String, String, Value) {
+    match merged {
         precision_state::Merged::Kernels { samples, rows } => {
-            Ok(kernels_report(&KernelRows { samples, shard: Shard::WHOLE, rows }))
+            kernels_report(&KernelRows { samples, shard: Shard::WHOLE, rows })
         }
         precision_state::Merged::Riemann { cases, seed, rows } => {
-            Ok(riemann_report(&RiemannRows { cases, seed, shard: Shard::WHOLE, rows }))
+            riemann_report(&RiemannRows { cases, seed, shard: Shard::WHOLE, rows })
         }
     }
 }

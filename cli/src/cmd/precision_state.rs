@@ -110,11 +110,9 @@ struct Part {
     merged: Merged,
 }
 
-fn parse_part(path: &PathBuf) -> Result<Part, CliError> {
-    let name = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|e| CliError::input(format!("{name}: cannot read: {e}")))?;
+fn parse_part(name: String, bytes: &[u8]) -> Result<Part, CliError> {
     let v: Value =
-        serde_json::from_slice(&bytes).map_err(|e| CliError::input(format!("{name}: not a precision report: {e}")))?;
+        serde_json::from_slice(bytes).map_err(|e| CliError::input(format!("{name}: not a precision report: {e}")))?;
     let v = &v["state"];
     let fail = |e: String| CliError::input(format!("{name}: {e}"));
     if !v.is_object() {
@@ -147,7 +145,22 @@ fn parse_part(path: &PathBuf) -> Result<Part, CliError> {
 
 /// Reads and merges the shards' outputs `paths`: every shard of one run exactly once.
 pub fn read_parts(paths: &[PathBuf]) -> Result<Merged, CliError> {
-    let parts = paths.iter().map(parse_part).collect::<Result<Vec<_>, _>>()?;
+    let mut parts = Vec::new();
+    for path in paths {
+        let name = path.display().to_string();
+        let bytes = std::fs::read(path).map_err(|e| CliError::input(format!("{name}: cannot read: {e}")))?;
+        parts.push((name, bytes));
+    }
+    merge_parts(parts)
+}
+
+/// Merges the shards' `--json` outputs `parts` (each named by its source — a file, an MPI
+/// rank — for errors): the one path of `precision merge` and the MPI reduction.
+pub fn merge_parts(parts: Vec<(String, Vec<u8>)>) -> Result<Merged, CliError> {
+    let parts = parts.into_iter().map(|(name, bytes)| parse_part(name, &bytes)).collect::<Result<Vec<_>, _>>()?;
+    if parts.is_empty() {
+        return Err(CliError::input("nothing to merge"));
+    }
     let first = &parts[0];
     for p in &parts[1..] {
         if p.identity != first.identity {

@@ -60,8 +60,9 @@ pub struct StudyArgs {
     /// `…/shard.json`.
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Run only shard K of N (numbered from 1) of the schemes (scheme i belongs to shard
-    /// i mod N), writing their results under `--out`; merge the shards' folders with `--merge`.
+    /// Run only shard K of N (numbered from 1) of the schemes (the i-th scheme, counted from 0,
+    /// belongs to shard i mod N + 1), writing their results under `--out`; merge the shards'
+    /// folders with `--merge`.
     #[arg(long, value_parser = crate::args::shard, value_name = "K/N")]
     pub shard: Option<gdisph_validation::shard::Shard>,
     /// Run nothing: assemble the table, the claims and the figure from the `--out` folders of
