@@ -16,8 +16,6 @@ impl Defaults {
     pub const COURANT: f64 = 0.4;
     /// C_a in dt ≤ C_a √(h/|a|).
     pub const FORCE_FACTOR: f64 = 0.3;
-    /// C_u in dt ≤ C_u u/|du/dt| while a particle cools.
-    pub const ENERGY_FACTOR: f64 = 0.3;
     /// η in h = η (m/ρ)^{1/D}.
     pub const ETA: f64 = 1.2;
     /// The relative tolerance of the smoothing-length solve.
@@ -38,8 +36,6 @@ pub struct RunConfig {
     pub courant: f64,
     /// C_a in dt ≤ C_a √(h/|a|) ([`Defaults::FORCE_FACTOR`]).
     pub force_factor: f64,
-    /// C_u in dt ≤ C_u u/|du/dt| for cooling particles ([`Defaults::ENERGY_FACTOR`]).
-    pub energy_factor: f64,
     /// One bin for all particles (the finest any of them needs). Default off.
     pub global_dt: bool,
     /// The limiter's largest bin gap between neighbours ([`Defaults::MAX_BIN_GAP`]).
@@ -52,7 +48,6 @@ impl Default for RunConfig {
             smoothing: SmoothingLength::default(),
             courant: Defaults::COURANT,
             force_factor: Defaults::FORCE_FACTOR,
-            energy_factor: Defaults::ENERGY_FACTOR,
             global_dt: false,
             max_bin_gap: Defaults::MAX_BIN_GAP,
         }

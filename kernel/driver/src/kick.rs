@@ -20,8 +20,10 @@ use gdisph_kernel::schemes::{Force, Particle};
 use gdisph_kernel::{Real, Vector};
 
 /// A kick may lower u to this fraction of its value at most (counted in
-/// [`Kicked::floor_hit`]; the time-step criteria should make it rare).
-pub const U_FLOOR: f64 = 0.1;
+/// [`Kicked::floor_hit`]): SWIFT's factor of 2. It replaces a cooling time-step criterion
+/// (docs/equations.md §7.3), so a scheme that cools a particle faster than its energy allows
+/// is held here and counted instead of collapsing the step.
+pub const U_FLOOR: f64 = 0.5;
 
 /// What a kick had to do besides the plain update.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

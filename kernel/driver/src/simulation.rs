@@ -379,7 +379,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
             .zip(sums)
             .map(|(&i, s)| {
                 let (w, d) = (&self.p.work[i as usize], &self.p.derived[i as usize]);
-                wanted_dt(&self.config, w.h, d.sound_speed, w.u, &s.force)
+                wanted_dt(&self.config, w.h, d.sound_speed, &s.force)
             })
             .collect()
     }

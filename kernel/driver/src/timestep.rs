@@ -1,8 +1,10 @@
 //! The time-step criteria and the choice of bins (docs/equations.md §7.3–7.4).
 //!
 //! At its active time a particle asks for the smallest of C_CFL h/v_sig (v_sig the largest
-//! pair signal velocity it saw, at least its sound speed), C_a √(h/|a|) and, while it cools,
-//! C_u u/|du/dt|. Its bin is the coarsest whose step does not exceed that, no coarser than the
+//! pair signal velocity it saw, at least its sound speed) and C_a √(h/|a|). There is no
+//! cooling criterion C_u u/|du/dt|: a scheme whose energy equation can drive u negative
+//! faster than any step (GSPH Case 3-2 at a strong shock) would collapse the step to nothing;
+//! the kick caps the loss of u instead ([`crate::kick::U_FLOOR`]), as SWIFT does. Its bin is the coarsest whose step does not exceed that, no coarser than the
 //! time line allows at that tick, and no more than [`RunConfig::max_bin_gap`] bins coarser
 //! than its finest neighbour (Saitoh & Makino 2009). A neighbour left more than that gap
 //! coarser is woken up: its step is cut at the next tick of the allowed bin (Durier & Dalla
@@ -14,19 +16,15 @@ use crate::timeline::{FINEST, Tick, TimeLine};
 use gdisph_kernel::Real;
 use gdisph_kernel::schemes::Force;
 
-/// The step a particle of smoothing length `h`, sound speed `c`, specific energy `u` asks
-/// for after a force pass that gave `f`.
-pub fn wanted_dt<T: Real, const D: usize>(config: &RunConfig, h: T, c: T, u: T, f: &Force<T, D>) -> f64 {
+/// The step a particle of smoothing length `h` and sound speed `c` asks for after a force
+/// pass that gave `f`.
+pub fn wanted_dt<T: Real, const D: usize>(config: &RunConfig, h: T, c: T, f: &Force<T, D>) -> f64 {
     let h = h.as_f64();
     let v_sig = f.v_sig.as_f64().max(c.as_f64());
     let mut dt = if v_sig > 0.0 { config.courant * h / v_sig } else { f64::INFINITY };
     let a = f.dv_dt.norm().as_f64();
     if a > 0.0 {
         dt = dt.min(config.force_factor * (h / a).sqrt());
-    }
-    let du = f.du_dt.as_f64();
-    if du < 0.0 {
-        dt = dt.min(config.energy_factor * u.as_f64() / -du);
     }
     dt
 }
@@ -53,10 +51,12 @@ mod tests {
     fn the_criteria_take_the_smallest_step() {
         let config = RunConfig::default();
         let f = Force { dv_dt: Vector::new([0.0_f64]), du_dt: 0.0, v_sig: 2.0 };
-        assert_eq!(wanted_dt(&config, 0.1, 1.0, 1.0, &f), config.courant * 0.1 / 2.0);
-        let f = Force { dv_dt: Vector::new([1e6_f64]), du_dt: -1e6, v_sig: 2.0 };
-        let dt = wanted_dt(&config, 0.1, 1.0, 1.0, &f);
-        assert_eq!(dt, (config.force_factor * (0.1 / 1e6_f64).sqrt()).min(config.energy_factor * 1e-6));
+        assert_eq!(wanted_dt(&config, 0.1, 1.0, &f), config.courant * 0.1 / 2.0);
+        let f = Force { dv_dt: Vector::new([1e6_f64]), du_dt: 0.0, v_sig: 2.0 };
+        assert_eq!(wanted_dt(&config, 0.1, 1.0, &f), config.force_factor * (0.1 / 1e6_f64).sqrt());
+        // Fast cooling does not shorten the step: the kick caps it.
+        let cooling = Force { du_dt: -1e12, ..f };
+        assert_eq!(wanted_dt(&config, 0.1, 1.0, &cooling), wanted_dt(&config, 0.1, 1.0, &f));
     }
 
     #[test]

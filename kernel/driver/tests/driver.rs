@@ -181,3 +181,17 @@ fn every_problem_runs_in_every_dimension_it_has() {
         }
     }
 }
+
+/// GSPH Case 3-2's energy equation cools the first cold particle beyond the diaphragm faster
+/// than its own energy allows (docs/equations.md §7.3); with a cooling time-step criterion its
+/// step collapsed to 1e-19 within ten steps. The kick's factor-2 cap holds it instead: the run
+/// finishes, the held kicks are counted, and the energy they add stays small (2e-4 of the
+/// total here; the strong shock at n = 800 to t = 0.012 ends at 4e-4).
+#[test]
+fn gsph_case_3_2_runs_the_strong_shock_with_its_cooling_held() {
+    let s = spec(Problem::ShockTube(ShockTube::strong_shock()), SchemeKind::GsphCase32, 1, 200, 0.004);
+    let (summary, frame) = run_to_end(&s);
+    assert!(summary.counters.cooling_floor_hits > 0, "Case 3-2 needs the cap: {:?}", summary.counters);
+    assert!(summary.energy_error.abs() < 2e-3, "energy error {:e}", summary.energy_error);
+    assert!(frame.densities.iter().all(|r| r.is_finite() && *r > 0.0));
+}

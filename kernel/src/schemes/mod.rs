@@ -370,7 +370,8 @@ pub enum GradH {
     /// equation is then exactly the work of the solved volume (`kernel/driver/tests/grad_h.rs`),
     /// but where u jumps by orders of magnitude C_i is of the hot side's u and the cold
     /// particles' terms x_j F_i − m_j C_i change sign: their u is driven to zero (3D Sedov at
-    /// 32³: the time step collapses; with the terms clamped at zero, 10 % energy error).
+    /// 32³: the cooling held at the kick's cap again and again; with the terms clamped at
+    /// zero, 10 % energy error).
     Hopkins,
     /// f_i = (1 + h_i/(D q_i) ∂q_i/∂h_i)^{−1} from q itself (Saitoh & Makino 2013 eq. 14 with
     /// h from the neighbour count): not the exact derivative when h follows ρ, but
