@@ -83,7 +83,7 @@ pub fn run_command(a: &ConvergeArgs, out: &mut dyn Write) -> Result<(), CliError
         let summary = run(
             &spec,
             |f| {
-                last = Some(f.clone());
+                last = Some(f);
                 Ok(())
             },
             |_| {},
@@ -94,8 +94,7 @@ pub fn run_command(a: &ConvergeArgs, out: &mut dyn Write) -> Result<(), CliError
             other => other,
         })?;
         let frame = last.ok_or_else(|| CliError::CheckFailed(format!("n = {n}: the run gave no frame")))?;
-        let snapshot = frame.to_snapshot(&spec.metadata(), spec.kernel);
-        let report = checker::validate(&snapshot, &spec.problem, &options)
+        let report = checker::validate(&frame.snapshot, &spec.problem, &options)
             .map_err(|e| CliError::input(format!("n = {n}: {e}")))?;
         rows.push(Row { n, dx: 1.0 / n as f64, particles: summary.particles, report });
     }

@@ -192,7 +192,7 @@ pub fn snapshot_path(out: &Path, k: usize, count: usize) -> PathBuf {
 
 /// Writes `frame` as a snapshot at `path`, in `format`.
 pub fn write_frame(frame: &Frame, spec: &RunSpec, path: &Path, format: Format) -> Result<(), String> {
-    let snap = frame.to_snapshot(&spec.metadata(), spec.kernel);
+    let snap = &frame.snapshot;
     let result = match format {
         Format::Csv => snap.write_csv(path),
         Format::Hdf5 => snap.write_hdf5(path, &WriteOptions { precision: spec.precision, ..WriteOptions::default() }),
@@ -308,12 +308,12 @@ pub fn run_command(a: &RunArgs, out: &mut dyn Write) -> Result<(), CliError> {
         |frame| {
             let path = snapshot_path(&out_path, index, spec.snapshots);
             if index > 0 || spec.snapshots > 1 {
-                write_frame(frame, &spec, &path, format)?;
+                write_frame(&frame, &spec, &path, format)?;
             }
             let t = &frame.totals;
             lines.push(format!(
                 "t = {:<10.6} mass {:.12e}  momentum ({:+.3e}, {:+.3e}, {:+.3e})  energy {:.12e}{}",
-                frame.time,
+                frame.snapshot.time,
                 t.mass,
                 t.momentum[0],
                 t.momentum[1],

@@ -119,59 +119,15 @@ impl RunSpec {
     }
 }
 
-impl Frame {
-    /// The frame as a snapshot carrying `metadata` (and the box's lower corner as
-    /// `box_lo_x/y/z`: our boxes need not start at the origin, SWIFT's do).
-    pub fn to_snapshot(&self, metadata: &Metadata, kernel: KernelKind) -> Snapshot {
-        let mut snap = Snapshot::new(self.dim, self.time, self.box_size);
-        snap.kernel_gamma = Some(kernel.support_factor::<f64>());
-        snap.metadata = metadata.clone();
-        for (k, lo) in ["box_lo_x", "box_lo_y", "box_lo_z"].iter().zip(self.box_lo) {
-            snap.metadata.insert(k.to_string(), MetaValue::F64(lo));
-        }
-        snap.positions = self.positions.clone();
-        snap.velocities = self.velocities.clone();
-        snap.masses = self.masses.clone();
-        snap.densities = self.densities.clone();
-        snap.internal_energies = self.internal_energies.clone();
-        snap.pressures = Some(self.pressures.clone());
-        snap.scheme_densities = Some(self.scheme_densities.clone());
-        snap.smoothing_lengths = self.smoothing_lengths.clone();
-        snap.ids = self.ids.clone();
-        snap
-    }
-}
-
-/// One output: the particle data at a time, widened to f64, in id order.
+/// One output: the particle data at a time as the snapshot that is written (drifted
+/// predictions in id order, widened to f64, with the run's metadata), and its conserved
+/// totals. Frames are handed to the sink by value, so writing one borrows these arrays and
+/// keeping one moves them: nothing is copied after the state is read out.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Frame {
-    /// The time.
-    pub time: f64,
-    /// The dimension.
-    pub dim: usize,
-    /// The box's lower corner and size (unused directions 0 and 1).
-    pub box_lo: [f64; 3],
-    /// The box's edge lengths.
-    pub box_size: [f64; 3],
-    /// Positions (zero beyond `dim`).
-    pub positions: Vec<[f64; 3]>,
-    /// Velocities (zero beyond `dim`).
-    pub velocities: Vec<[f64; 3]>,
-    /// Masses.
-    pub masses: Vec<f64>,
-    /// The kernel mass densities Σ_j m_j W_ij(h_i), whatever the scheme smooths.
-    pub densities: Vec<f64>,
-    /// The scheme's own densities: the mass density for SSPH-type schemes, m q/U for
-    /// DISPH-type ones.
-    pub scheme_densities: Vec<f64>,
-    /// Specific internal energies.
-    pub internal_energies: Vec<f64>,
-    /// Pressures.
-    pub pressures: Vec<f64>,
-    /// Smoothing lengths h (support γ_K h).
-    pub smoothing_lengths: Vec<f64>,
-    /// Particle ids.
-    pub ids: Vec<u64>,
+    /// The particles, the box (its lower corner as `box_lo_x/y/z` in the metadata: our boxes
+    /// need not start at the origin, SWIFT's do) and the run's metadata ([`RunSpec::metadata`]).
+    pub snapshot: Snapshot,
     /// Conserved totals: mass, momentum (3 components), kinetic and internal energy.
     pub totals: FrameTotals,
 }
@@ -272,7 +228,7 @@ impl RunError {
 /// then the outputs) to `sink` and progress reports to `progress`.
 pub fn run(
     spec: &RunSpec,
-    sink: impl FnMut(&Frame) -> Result<(), String> + Send,
+    sink: impl FnMut(Frame) -> Result<(), String> + Send,
     progress: impl FnMut(&Progress) + Send,
 ) -> Result<Summary, RunError> {
     run_from(spec, Initial::Lattice, sink, progress)
@@ -282,7 +238,7 @@ pub fn run(
 pub fn run_from(
     spec: &RunSpec,
     initial: Initial<'_>,
-    mut sink: impl FnMut(&Frame) -> Result<(), String> + Send,
+    mut sink: impl FnMut(Frame) -> Result<(), String> + Send,
     mut progress: impl FnMut(&Progress) + Send,
 ) -> Result<Summary, RunError> {
     if !(1..=3).contains(&spec.dim) {
@@ -322,7 +278,7 @@ pub fn run_from(
 fn run_generic<T: Real, const D: usize>(
     spec: &RunSpec,
     initial: Initial<'_>,
-    sink: &mut dyn FnMut(&Frame) -> Result<(), String>,
+    sink: &mut dyn FnMut(Frame) -> Result<(), String>,
     progress: &mut dyn FnMut(&Progress),
 ) -> Result<Summary, RunError> {
     let start = Instant::now();
@@ -342,7 +298,8 @@ fn run_generic<T: Real, const D: usize>(
     let first = sim.state_at(0.0);
     let start_totals = totals(&first.particles);
     let e0 = start_totals.energy();
-    sink(&frame(&first, &sim)).map_err(RunError::Output)?;
+    let metadata = spec.metadata();
+    sink(frame(&first, &sim, &metadata, spec.kernel)).map_err(RunError::Output)?;
     let mut last = first;
     for k in 1..=spec.snapshots {
         let t_out = if k == spec.snapshots { spec.t_end } else { spec.t_end * k as f64 / spec.snapshots as f64 };
@@ -358,7 +315,7 @@ fn run_generic<T: Real, const D: usize>(
             });
         })?;
         last = sim.state_at(t_out);
-        sink(&frame(&last, &sim)).map_err(RunError::Output)?;
+        sink(frame(&last, &sim, &metadata, spec.kernel)).map_err(RunError::Output)?;
     }
     let totals = totals(&last.particles);
     let momentum: f64 =
@@ -373,8 +330,13 @@ fn run_generic<T: Real, const D: usize>(
     })
 }
 
-/// A state as a frame in id order.
-fn frame<T: Real, const D: usize, K, S>(state: &State<T, D>, sim: &Simulation<T, D, K, S>) -> Frame
+/// A state as a frame in id order, carrying `metadata`.
+fn frame<T: Real, const D: usize, K, S>(
+    state: &State<T, D>,
+    sim: &Simulation<T, D, K, S>,
+    metadata: &Metadata,
+    kernel: KernelKind,
+) -> Frame
 where
     K: gdisph_kernel::kernels::Kernel<T, D>,
     S: gdisph_kernel::schemes::Scheme<T, D>,
@@ -390,26 +352,27 @@ where
     };
     let (p, d) = (&state.particles, &state.derived);
     let domain = sim.domain();
-    let mut box_lo = [0.0; 3];
     let mut box_size = [1.0; 3];
+    let mut snap = Snapshot::new(D, state.time, box_size);
+    snap.kernel_gamma = Some(kernel.support_factor::<f64>());
+    snap.metadata = metadata.clone();
     for k in 0..D {
-        box_lo[k] = domain.lo[k].as_f64();
         box_size[k] = domain.size[k].as_f64();
+        let key = ["box_lo_x", "box_lo_y", "box_lo_z"][k];
+        snap.metadata.insert(key.to_string(), MetaValue::F64(domain.lo[k].as_f64()));
     }
-    Frame {
-        time: state.time,
-        dim: D,
-        box_lo,
-        box_size,
-        positions: order.iter().map(|&i| pad(p[i].position)).collect(),
-        velocities: order.iter().map(|&i| pad(p[i].velocity)).collect(),
-        masses: order.iter().map(|&i| p[i].mass.as_f64()).collect(),
-        densities: order.iter().map(|&i| d[i].mass_density.as_f64()).collect(),
-        scheme_densities: order.iter().map(|&i| d[i].rho.as_f64()).collect(),
-        internal_energies: order.iter().map(|&i| p[i].u.as_f64()).collect(),
-        pressures: order.iter().map(|&i| d[i].pressure.as_f64()).collect(),
-        smoothing_lengths: order.iter().map(|&i| p[i].h.as_f64()).collect(),
-        ids: order.iter().map(|&i| state.ids[i]).collect(),
-        totals: FrameTotals::from(&totals(p)),
+    for k in D..3 {
+        snap.metadata.insert(["box_lo_x", "box_lo_y", "box_lo_z"][k].to_string(), MetaValue::F64(0.0));
     }
+    snap.box_size = box_size;
+    snap.positions = order.iter().map(|&i| pad(p[i].position)).collect();
+    snap.velocities = order.iter().map(|&i| pad(p[i].velocity)).collect();
+    snap.masses = order.iter().map(|&i| p[i].mass.as_f64()).collect();
+    snap.densities = order.iter().map(|&i| d[i].mass_density.as_f64()).collect();
+    snap.scheme_densities = Some(order.iter().map(|&i| d[i].rho.as_f64()).collect());
+    snap.internal_energies = order.iter().map(|&i| p[i].u.as_f64()).collect();
+    snap.pressures = Some(order.iter().map(|&i| d[i].pressure.as_f64()).collect());
+    snap.smoothing_lengths = order.iter().map(|&i| p[i].h.as_f64()).collect();
+    snap.ids = order.iter().map(|&i| state.ids[i]).collect();
+    Frame { snapshot: snap, totals: FrameTotals::from(&totals(p)) }
 }

@@ -17,7 +17,7 @@ fn run_to_end(spec: &RunSpec) -> (Summary, Frame) {
     let summary = run(
         spec,
         |f| {
-            last = Some(f.clone());
+            last = Some(f);
             Ok(())
         },
         |_| {},
@@ -42,7 +42,7 @@ fn every_scheme_conserves_energy_and_momentum_in_both_modes() {
             let bound = if global { 1e-12 } else { 1e-3 };
             assert!(summary.energy_error.abs() < bound, "{scheme} global={global}: energy {:e}", summary.energy_error);
             assert!(summary.momentum_error < bound, "{scheme} global={global}: momentum {:e}", summary.momentum_error);
-            assert!(frame.densities.iter().all(|r| r.is_finite() && *r > 0.0));
+            assert!(frame.snapshot.densities.iter().all(|r| r.is_finite() && *r > 0.0));
             assert_eq!(summary.counters.energy_corrections_skipped, 0);
         }
     }
@@ -62,8 +62,8 @@ fn the_hierarchical_steps_save_work_and_agree_with_the_global_step() {
     );
     // The two integrations differ by the time-step error only: mean |Δρ| well below the
     // L1 error of either against the exact solution (≈ 1e-2 at this resolution).
-    let diff: f64 =
-        a.densities.iter().zip(&b.densities).map(|(x, y)| (x - y).abs()).sum::<f64>() / a.densities.len() as f64;
+    let diff: f64 = a.snapshot.densities.iter().zip(&b.snapshot.densities).map(|(x, y)| (x - y).abs()).sum::<f64>()
+        / a.snapshot.densities.len() as f64;
     assert!(diff < 2e-3, "mean |Δρ| between time-stepping modes = {diff}");
 }
 
@@ -101,11 +101,13 @@ fn the_final_state_does_not_depend_on_the_number_of_snapshots() {
 #[test]
 fn frames_carry_the_mass_density_and_the_schemes_own_density() {
     let (_, ssph) = run_to_end(&spec(Problem::ShockTube(ShockTube::sod()), SchemeKind::Ssph, 1, 100, 0.02));
-    assert_eq!(ssph.densities, ssph.scheme_densities);
+    assert_eq!(Some(&ssph.snapshot.densities), ssph.snapshot.scheme_densities.as_ref());
     let (_, g) = run_to_end(&spec(Problem::ShockTube(ShockTube::sod()), SchemeKind::Gdisph, 1, 100, 0.02));
-    assert_ne!(g.densities, g.scheme_densities);
+    let g = g.snapshot;
+    let scheme = g.scheme_densities.as_ref().expect("the scheme's densities");
+    assert_ne!(&g.densities, scheme);
     let median = {
-        let mut r: Vec<f64> = g.densities.iter().zip(&g.scheme_densities).map(|(a, b)| (a / b - 1.0).abs()).collect();
+        let mut r: Vec<f64> = g.densities.iter().zip(scheme).map(|(a, b)| (a / b - 1.0).abs()).collect();
         r.sort_by(f64::total_cmp);
         r[r.len() / 2]
     };
@@ -120,9 +122,9 @@ fn the_pressure_equilibrium_square_stays_at_rest_with_density_independent_scheme
     // contact's surface tension is SSPH's alone.
     let measure = |scheme| {
         let (_, f) = run_to_end(&spec(problem, scheme, 2, 24, 0.1));
-        let n = f.velocities.len() as f64;
-        let mean_v = f.velocities.iter().map(|v| (v[0] * v[0] + v[1] * v[1]).sqrt()).sum::<f64>() / n;
-        let mean_dp = f.pressures.iter().map(|p| (p / 2.5 - 1.0).abs()).sum::<f64>() / n;
+        let n = f.snapshot.velocities.len() as f64;
+        let mean_v = f.snapshot.velocities.iter().map(|v| (v[0] * v[0] + v[1] * v[1]).sqrt()).sum::<f64>() / n;
+        let mean_dp = f.snapshot.pressures.iter().flatten().map(|p| (p / 2.5 - 1.0).abs()).sum::<f64>() / n;
         (mean_v, mean_dp)
     };
     let (v_ssph, dp_ssph) = measure(SchemeKind::Ssph);
@@ -140,10 +142,16 @@ fn single_precision_runs_compute_in_single_precision() {
     let (_, f64_frame) = run_to_end(&s);
     s.precision = Precision::F32;
     let (summary, f32_frame) = run_to_end(&s);
-    let diff = f32_frame.densities.iter().zip(&f64_frame.densities).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    let diff = f32_frame
+        .snapshot
+        .densities
+        .iter()
+        .zip(&f64_frame.snapshot.densities)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
     // Different (f32 really rounds to 24 bits) but close (well-conditioned 1D flow).
     assert!(diff > 0.0 && diff < 1e-3, "max |ρ_f32 − ρ_f64| = {diff}");
-    assert!(f32_frame.densities.iter().all(|&r| r == (r as f32) as f64), "f32 densities are f32 values");
+    assert!(f32_frame.snapshot.densities.iter().all(|&r| r == (r as f32) as f64), "f32 densities are f32 values");
     assert!(summary.energy_error.abs() < 1e-5, "f32 energy error {:e}", summary.energy_error);
 }
 
@@ -193,5 +201,5 @@ fn gsph_case_3_2_runs_the_strong_shock_with_its_cooling_held() {
     let (summary, frame) = run_to_end(&s);
     assert!(summary.counters.cooling_floor_hits > 0, "Case 3-2 needs the cap: {:?}", summary.counters);
     assert!(summary.energy_error.abs() < 2e-3, "energy error {:e}", summary.energy_error);
-    assert!(frame.densities.iter().all(|r| r.is_finite() && *r > 0.0));
+    assert!(frame.snapshot.densities.iter().all(|r| r.is_finite() && *r > 0.0));
 }

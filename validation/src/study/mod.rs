@@ -81,7 +81,6 @@ pub fn run_validated(
     options: &Options,
     progress: impl FnMut(&Progress) + Send,
 ) -> Result<Outcome, StudyError> {
-    let metadata = spec.metadata();
     let kh = matches!(spec.problem, Problem::KelvinHelmholtz(_));
     let mut last: Option<Frame> = None;
     let mut series = Vec::new();
@@ -90,8 +89,8 @@ pub fn run_validated(
             spec,
             |f| {
                 let mode_amplitude = if kh {
-                    let report = checker::validate(&f.to_snapshot(&metadata, spec.kernel), &spec.problem, options)
-                        .map_err(|e| format!("t = {}: {e}", f.time))?;
+                    let report = checker::validate(&f.snapshot, &spec.problem, options)
+                        .map_err(|e| format!("t = {}: {e}", f.snapshot.time))?;
                     match report.extras {
                         Extras::KelvinHelmholtz { mode_amplitude, .. } => Some(mode_amplitude),
                         _ => None,
@@ -99,8 +98,8 @@ pub fn run_validated(
                 } else {
                     None
                 };
-                series.push(Sample { time: f.time, mode_amplitude });
-                last = Some(f.clone());
+                series.push(Sample { time: f.snapshot.time, mode_amplitude });
+                last = Some(f);
                 Ok(())
             },
             progress,
@@ -108,7 +107,7 @@ pub fn run_validated(
     });
     let summary = summary?;
     let frame = last.ok_or_else(|| StudyError::Mismatch("the run gave no frame".into()))?;
-    let snapshot = frame.to_snapshot(&metadata, spec.kernel);
+    let snapshot = frame.snapshot;
     let report = checker::validate(&snapshot, &spec.problem, options)?;
     Ok(Outcome { spec: *spec, summary, snapshot, report, series, peak_heap_bytes })
 }
