@@ -12,6 +12,7 @@
 pub mod args;
 pub mod cmd;
 mod error;
+mod figure;
 pub mod markdown;
 pub mod problem;
 

@@ -6,8 +6,8 @@
 //! [`gdisph_validation::analysis::fit::convergence_order`]).
 
 use crate::CliError;
-use crate::cmd::plot::{COLOURS, FONT, draw_err, render_png};
 use crate::cmd::run::SchemeArgs;
+use crate::figure::{COLOURS, FONT, draw_err, render_png};
 use crate::problem::{ProblemArgs, ProblemName, RegionArgs};
 use clap::Args;
 use gdisph_driver::problems::Problem;

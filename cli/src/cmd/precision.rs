@@ -12,8 +12,9 @@
 //! See [`gdisph_validation::study::precision`] for the definitions.
 
 use crate::CliError;
-use crate::cmd::plot::{Canvas, draw, map_grid};
 use crate::cmd::run::SchemeArgs;
+use crate::figure::map_grid;
+use crate::figure::snapshots::{Canvas, draw};
 use crate::markdown::{Table, num};
 use crate::problem::{ProblemArgs, ProblemName, RegionArgs};
 use crate::{args, cmd};

@@ -8,8 +8,9 @@
 
 use crate::CliError;
 use crate::cmd;
-use crate::cmd::plot::{Canvas, draw, map_grid};
 use crate::cmd::run::SchemeArgs;
+use crate::figure::map_grid;
+use crate::figure::snapshots::{Canvas, draw};
 use crate::markdown::{Table, num};
 use crate::problem::{ProblemArgs, ProblemName, RegionArgs};
 use clap::Args;
