@@ -12,10 +12,11 @@
 //! See [`gdisph_validation::study::precision`] for the definitions.
 
 use crate::CliError;
-use crate::cmd::plot::{Canvas, draw, map_grid};
 use crate::cmd::precision_state;
 use crate::cmd::run::SchemeArgs;
 use crate::cmd::runs::{self, Failed, Job};
+use crate::figure::map_grid;
+use crate::figure::snapshots::{Canvas, draw};
 use crate::markdown::{Table, num};
 use crate::problem::{ProblemArgs, ProblemName, RegionArgs};
 use crate::{args, cmd};

@@ -8,9 +8,10 @@
 
 use crate::CliError;
 use crate::cmd;
-use crate::cmd::plot::{Canvas, draw, map_grid};
 use crate::cmd::run::SchemeArgs;
 use crate::cmd::runs::{self, Failed, Job};
+use crate::figure::map_grid;
+use crate::figure::snapshots::{Canvas, draw};
 use crate::markdown::{Table, num};
 use crate::problem::{ProblemArgs, ProblemName, RegionArgs};
 use clap::Args;
