@@ -21,6 +21,9 @@ fn check<T: Real>(kind: SolverKind, v: &[f64]) {
     let Ok(s) = solver.solve(&gas, &l, &r) else { return };
     assert_eq!(laws::finite(&s), Ok(()), "{kind:?}: {s:?}");
     assert!(s.p >= T::zero() && s.rho_left >= T::zero() && s.rho_right >= T::zero(), "{kind:?}: {s:?}");
+    // ρ* > 0 behind a wave into gas at p* > 0 (unless it is below the smallest normal number):
+    // in f32 too, where it used to underflow next to a vacuum.
+    assert_eq!(laws::positivity(&gas, &l, &r, &s), Ok(()), "{kind:?}: {s:?}");
     let (ml, mr) = laws::mirrored(&l, &r);
     if let Ok(m) = solver.solve(&gas, &ml, &mr) {
         assert_eq!(laws::mirror_symmetry(&s, &m), Ok(()), "{kind:?}");

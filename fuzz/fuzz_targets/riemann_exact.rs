@@ -18,7 +18,11 @@ fn check<T: Real>(v: &[f64]) {
     let Ok(s) = solver.solve(&gas, &l, &r) else { return };
     assert_eq!(laws::finite(&s), Ok(()), "{s:?}");
     assert!(s.p >= T::zero() && s.rho_left >= T::zero() && s.rho_right >= T::zero(), "{s:?}");
+    // ρ* > 0 behind a wave into gas at p* > 0 (unless it is below the smallest normal number):
+    // in f32 too, where it used to underflow next to a vacuum.
+    assert_eq!(laws::positivity(&gas, &l, &r, &s), Ok(()), "{s:?}");
     let (ml, mr) = laws::mirrored(&l, &r);
+    // (Solved, or not representable, exactly when the problem is: the units are symmetric.)
     let m = solver.solve(&gas, &ml, &mr).expect("the mirrored problem is solved when the problem is");
     assert_eq!(laws::mirror_symmetry(&s, &m), Ok(()));
 }

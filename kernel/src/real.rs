@@ -32,6 +32,11 @@ pub trait Real:
     /// The type as a run-time [`Precision`].
     const PRECISION: Precision;
 
+    /// The type's exponent range: 2^(MAX_EXP − 1) is its largest power of two (128 for
+    /// `f32`, 1024 for `f64`; `core`'s `MAX_EXP`), its smallest normal number 2^(2 − MAX_EXP)
+    /// within a factor 2 of its inverse. Range-dependent thresholds derive from it.
+    const MAX_EXP: i32;
+
     /// The literal `x` rounded to the nearest `Self` (exact for `f64`).
     fn lit(x: f64) -> Self;
 
@@ -48,6 +53,7 @@ pub trait Real:
 impl Real for f32 {
     const NAME: &'static str = "f32";
     const PRECISION: Precision = Precision::F32;
+    const MAX_EXP: i32 = f32::MAX_EXP;
 
     #[inline(always)]
     fn lit(x: f64) -> Self {
@@ -63,6 +69,7 @@ impl Real for f32 {
 impl Real for f64 {
     const NAME: &'static str = "f64";
     const PRECISION: Precision = Precision::F64;
+    const MAX_EXP: i32 = f64::MAX_EXP;
 
     #[inline(always)]
     fn lit(x: f64) -> Self {

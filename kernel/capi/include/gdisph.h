@@ -66,6 +66,14 @@
 #define GDISPH_ERR_OVERFLOW 8
 
 /**
+ * A valid Riemann problem that cannot be solved in the float type of the call: its data, or
+ * the quantities of its solution, span more of the type's exponent range than one solve can
+ * hold even in the problem's own units (densities or pressures differing by more than about
+ * 1e25 in `float`, 1e204 in `double`). Solve it in double precision.
+ */
+#define GDISPH_ERR_NOT_REPRESENTABLE 13
+
+/**
  * A particle's mass, u or h is negative, zero where it must be positive (h; the mass in a
  * force) or not finite, or one of the first D components of its position or velocity is not
  * finite. (A force does not read u.)
@@ -3299,7 +3307,8 @@ int gdisph_kernel_gaussian_support_radius_f64(double h, double *radius);
  * @return GDISPH_OK; GDISPH_ERR_INVALID_GAMMA, GDISPH_ERR_INVALID_DENSITY,
  * GDISPH_ERR_INVALID_PRESSURE, GDISPH_ERR_INVALID_VELOCITY for invalid input;
  * GDISPH_ERR_NO_CONVERGENCE (exact solver only); GDISPH_ERR_OVERFLOW if the solution is not
- * representable; GDISPH_ERR_NULL_POINTER.
+ * representable; GDISPH_ERR_NOT_REPRESENTABLE if the problem is outside the float type's
+ * domain even in its own units; GDISPH_ERR_NULL_POINTER.
  *
  * # Safety
  *
@@ -3362,7 +3371,8 @@ int gdisph_riemann_exact_sample_f32(float gamma,
  * @return GDISPH_OK; GDISPH_ERR_INVALID_GAMMA, GDISPH_ERR_INVALID_DENSITY,
  * GDISPH_ERR_INVALID_PRESSURE, GDISPH_ERR_INVALID_VELOCITY for invalid input;
  * GDISPH_ERR_NO_CONVERGENCE (exact solver only); GDISPH_ERR_OVERFLOW if the solution is not
- * representable; GDISPH_ERR_NULL_POINTER.
+ * representable; GDISPH_ERR_NOT_REPRESENTABLE if the problem is outside the float type's
+ * domain even in its own units; GDISPH_ERR_NULL_POINTER.
  *
  * # Safety
  *
@@ -3423,7 +3433,8 @@ int gdisph_riemann_exact_sample_f64(double gamma,
  * @return GDISPH_OK; GDISPH_ERR_INVALID_GAMMA, GDISPH_ERR_INVALID_DENSITY,
  * GDISPH_ERR_INVALID_PRESSURE, GDISPH_ERR_INVALID_VELOCITY for invalid input;
  * GDISPH_ERR_NO_CONVERGENCE (exact solver only); GDISPH_ERR_OVERFLOW if the solution is not
- * representable; GDISPH_ERR_NULL_POINTER.
+ * representable; GDISPH_ERR_NOT_REPRESENTABLE if the problem is outside the float type's
+ * domain even in its own units; GDISPH_ERR_NULL_POINTER.
  *
  * # Safety
  *
@@ -3484,7 +3495,8 @@ int gdisph_riemann_hll_sample_f32(float gamma,
  * @return GDISPH_OK; GDISPH_ERR_INVALID_GAMMA, GDISPH_ERR_INVALID_DENSITY,
  * GDISPH_ERR_INVALID_PRESSURE, GDISPH_ERR_INVALID_VELOCITY for invalid input;
  * GDISPH_ERR_NO_CONVERGENCE (exact solver only); GDISPH_ERR_OVERFLOW if the solution is not
- * representable; GDISPH_ERR_NULL_POINTER.
+ * representable; GDISPH_ERR_NOT_REPRESENTABLE if the problem is outside the float type's
+ * domain even in its own units; GDISPH_ERR_NULL_POINTER.
  *
  * # Safety
  *
@@ -3544,7 +3556,8 @@ int gdisph_riemann_hll_sample_f64(double gamma,
  * @return GDISPH_OK; GDISPH_ERR_INVALID_GAMMA, GDISPH_ERR_INVALID_DENSITY,
  * GDISPH_ERR_INVALID_PRESSURE, GDISPH_ERR_INVALID_VELOCITY for invalid input;
  * GDISPH_ERR_NO_CONVERGENCE (exact solver only); GDISPH_ERR_OVERFLOW if the solution is not
- * representable; GDISPH_ERR_NULL_POINTER.
+ * representable; GDISPH_ERR_NOT_REPRESENTABLE if the problem is outside the float type's
+ * domain even in its own units; GDISPH_ERR_NULL_POINTER.
  *
  * # Safety
  *
@@ -3604,7 +3617,8 @@ int gdisph_riemann_hllc_sample_f32(float gamma,
  * @return GDISPH_OK; GDISPH_ERR_INVALID_GAMMA, GDISPH_ERR_INVALID_DENSITY,
  * GDISPH_ERR_INVALID_PRESSURE, GDISPH_ERR_INVALID_VELOCITY for invalid input;
  * GDISPH_ERR_NO_CONVERGENCE (exact solver only); GDISPH_ERR_OVERFLOW if the solution is not
- * representable; GDISPH_ERR_NULL_POINTER.
+ * representable; GDISPH_ERR_NOT_REPRESENTABLE if the problem is outside the float type's
+ * domain even in its own units; GDISPH_ERR_NULL_POINTER.
  *
  * # Safety
  *
@@ -3663,7 +3677,8 @@ int gdisph_riemann_hllc_sample_f64(double gamma,
  * @return GDISPH_OK; GDISPH_ERR_INVALID_GAMMA, GDISPH_ERR_INVALID_DENSITY,
  * GDISPH_ERR_INVALID_PRESSURE, GDISPH_ERR_INVALID_VELOCITY for invalid input;
  * GDISPH_ERR_NO_CONVERGENCE (exact solver only); GDISPH_ERR_OVERFLOW if the solution is not
- * representable; GDISPH_ERR_NULL_POINTER.
+ * representable; GDISPH_ERR_NOT_REPRESENTABLE if the problem is outside the float type's
+ * domain even in its own units; GDISPH_ERR_NULL_POINTER.
  *
  * # Safety
  *
@@ -3722,7 +3737,8 @@ int gdisph_riemann_pvrs_sample_f32(float gamma,
  * @return GDISPH_OK; GDISPH_ERR_INVALID_GAMMA, GDISPH_ERR_INVALID_DENSITY,
  * GDISPH_ERR_INVALID_PRESSURE, GDISPH_ERR_INVALID_VELOCITY for invalid input;
  * GDISPH_ERR_NO_CONVERGENCE (exact solver only); GDISPH_ERR_OVERFLOW if the solution is not
- * representable; GDISPH_ERR_NULL_POINTER.
+ * representable; GDISPH_ERR_NOT_REPRESENTABLE if the problem is outside the float type's
+ * domain even in its own units; GDISPH_ERR_NULL_POINTER.
  *
  * # Safety
  *
@@ -3782,7 +3798,8 @@ int gdisph_riemann_pvrs_sample_f64(double gamma,
  * @return GDISPH_OK; GDISPH_ERR_INVALID_GAMMA, GDISPH_ERR_INVALID_DENSITY,
  * GDISPH_ERR_INVALID_PRESSURE, GDISPH_ERR_INVALID_VELOCITY for invalid input;
  * GDISPH_ERR_NO_CONVERGENCE (exact solver only); GDISPH_ERR_OVERFLOW if the solution is not
- * representable; GDISPH_ERR_NULL_POINTER.
+ * representable; GDISPH_ERR_NOT_REPRESENTABLE if the problem is outside the float type's
+ * domain even in its own units; GDISPH_ERR_NULL_POINTER.
  *
  * # Safety
  *
@@ -3842,7 +3859,8 @@ int gdisph_riemann_trrs_sample_f32(float gamma,
  * @return GDISPH_OK; GDISPH_ERR_INVALID_GAMMA, GDISPH_ERR_INVALID_DENSITY,
  * GDISPH_ERR_INVALID_PRESSURE, GDISPH_ERR_INVALID_VELOCITY for invalid input;
  * GDISPH_ERR_NO_CONVERGENCE (exact solver only); GDISPH_ERR_OVERFLOW if the solution is not
- * representable; GDISPH_ERR_NULL_POINTER.
+ * representable; GDISPH_ERR_NOT_REPRESENTABLE if the problem is outside the float type's
+ * domain even in its own units; GDISPH_ERR_NULL_POINTER.
  *
  * # Safety
  *
@@ -3902,7 +3920,8 @@ int gdisph_riemann_trrs_sample_f64(double gamma,
  * @return GDISPH_OK; GDISPH_ERR_INVALID_GAMMA, GDISPH_ERR_INVALID_DENSITY,
  * GDISPH_ERR_INVALID_PRESSURE, GDISPH_ERR_INVALID_VELOCITY for invalid input;
  * GDISPH_ERR_NO_CONVERGENCE (exact solver only); GDISPH_ERR_OVERFLOW if the solution is not
- * representable; GDISPH_ERR_NULL_POINTER.
+ * representable; GDISPH_ERR_NOT_REPRESENTABLE if the problem is outside the float type's
+ * domain even in its own units; GDISPH_ERR_NULL_POINTER.
  *
  * # Safety
  *
@@ -3962,7 +3981,8 @@ int gdisph_riemann_tsrs_sample_f32(float gamma,
  * @return GDISPH_OK; GDISPH_ERR_INVALID_GAMMA, GDISPH_ERR_INVALID_DENSITY,
  * GDISPH_ERR_INVALID_PRESSURE, GDISPH_ERR_INVALID_VELOCITY for invalid input;
  * GDISPH_ERR_NO_CONVERGENCE (exact solver only); GDISPH_ERR_OVERFLOW if the solution is not
- * representable; GDISPH_ERR_NULL_POINTER.
+ * representable; GDISPH_ERR_NOT_REPRESENTABLE if the problem is outside the float type's
+ * domain even in its own units; GDISPH_ERR_NULL_POINTER.
  *
  * # Safety
  *
@@ -4021,7 +4041,8 @@ int gdisph_riemann_tsrs_sample_f64(double gamma,
  * @return GDISPH_OK; GDISPH_ERR_INVALID_GAMMA, GDISPH_ERR_INVALID_DENSITY,
  * GDISPH_ERR_INVALID_PRESSURE, GDISPH_ERR_INVALID_VELOCITY for invalid input;
  * GDISPH_ERR_NO_CONVERGENCE (exact solver only); GDISPH_ERR_OVERFLOW if the solution is not
- * representable; GDISPH_ERR_NULL_POINTER.
+ * representable; GDISPH_ERR_NOT_REPRESENTABLE if the problem is outside the float type's
+ * domain even in its own units; GDISPH_ERR_NULL_POINTER.
  *
  * # Safety
  *
@@ -4080,7 +4101,8 @@ int gdisph_riemann_anrs_sample_f32(float gamma,
  * @return GDISPH_OK; GDISPH_ERR_INVALID_GAMMA, GDISPH_ERR_INVALID_DENSITY,
  * GDISPH_ERR_INVALID_PRESSURE, GDISPH_ERR_INVALID_VELOCITY for invalid input;
  * GDISPH_ERR_NO_CONVERGENCE (exact solver only); GDISPH_ERR_OVERFLOW if the solution is not
- * representable; GDISPH_ERR_NULL_POINTER.
+ * representable; GDISPH_ERR_NOT_REPRESENTABLE if the problem is outside the float type's
+ * domain even in its own units; GDISPH_ERR_NULL_POINTER.
  *
  * # Safety
  *

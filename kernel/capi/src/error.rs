@@ -28,6 +28,11 @@ pub const GDISPH_ERR_INVALID_VELOCITY: c_int = 6;
 pub const GDISPH_ERR_NO_CONVERGENCE: c_int = 7;
 /// A result is not representable in the float type (it would be infinite or NaN).
 pub const GDISPH_ERR_OVERFLOW: c_int = 8;
+/// A valid Riemann problem that cannot be solved in the float type of the call: its data, or
+/// the quantities of its solution, span more of the type's exponent range than one solve can
+/// hold even in the problem's own units (densities or pressures differing by more than about
+/// 1e25 in `float`, 1e204 in `double`). Solve it in double precision.
+pub const GDISPH_ERR_NOT_REPRESENTABLE: c_int = 13;
 /// A particle's mass, u or h is negative, zero where it must be positive (h; the mass in a
 /// force) or not finite, or one of the first D components of its position or velocity is not
 /// finite. (A force does not read u.)
@@ -87,7 +92,7 @@ pub const GDISPH_SWITCH_BALSARA: c_int = 1;
 pub const GDISPH_SWITCH_MODIFIED: c_int = 2;
 
 /// The message of each code, NUL-terminated.
-const MESSAGES: [(c_int, &core::ffi::CStr); 14] = [
+const MESSAGES: [(c_int, &core::ffi::CStr); 15] = [
     (GDISPH_OK, c"success"),
     (GDISPH_ERR_NULL_POINTER, c"a pointer argument is NULL or misaligned"),
     (GDISPH_ERR_INVALID_ARGUMENT, c"an argument is outside its domain"),
@@ -97,6 +102,10 @@ const MESSAGES: [(c_int, &core::ffi::CStr); 14] = [
     (GDISPH_ERR_INVALID_VELOCITY, c"a Riemann state's velocity is not finite"),
     (GDISPH_ERR_NO_CONVERGENCE, c"the exact solver's pressure iteration did not converge"),
     (GDISPH_ERR_OVERFLOW, c"a result is not representable in the float type"),
+    (
+        GDISPH_ERR_NOT_REPRESENTABLE,
+        c"the Riemann problem is not representable in this float type, even in its own units (use double)",
+    ),
     (GDISPH_ERR_INVALID_PARTICLE, c"a particle's mass, u, h, position or velocity is invalid"),
     (GDISPH_ERR_INVALID_DERIVED, c"a derived-quantities struct is invalid"),
     (GDISPH_ERR_NON_POSITIVE_DENSITY, c"the smoothed density is not positive and finite"),
@@ -134,6 +143,7 @@ pub(crate) fn riemann_code(e: RiemannError) -> c_int {
         RiemannError::InvalidVelocity { .. } => GDISPH_ERR_INVALID_VELOCITY,
         RiemannError::NoConvergence { .. } => GDISPH_ERR_NO_CONVERGENCE,
         RiemannError::Overflow { .. } => GDISPH_ERR_OVERFLOW,
+        RiemannError::NotRepresentable(_) => GDISPH_ERR_NOT_REPRESENTABLE,
     }
 }
 

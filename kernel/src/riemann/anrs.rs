@@ -1,7 +1,7 @@
 //! The adaptive noniterative Riemann solver (ANRS).
 
 use super::star::{from_estimate, special_case};
-use super::{RiemannError, RiemannSolver, StarState, State, pvrs, trrs, tsrs};
+use super::{RiemannError, RiemannSolver, StarState, State, pvrs, scale, trrs, tsrs};
 use crate::{IdealGas, Real};
 
 /// The adaptive noniterative Riemann solver (Toro 2009 §9.5.1): with
@@ -19,6 +19,10 @@ use crate::{IdealGas, Real};
 /// for Tests 3 and 4, 4 % high for Sod (Test 1) and 27 % low for the shock collision of
 /// Test 5 (TSRS linearised about a poor PVRS pressure). No iteration: at most three powers
 /// (the TRRS branch) or two square roots (the TSRS branch); none in the PVRS branch.
+///
+/// Representable domain: that of [`super::scale`] (densities, pressures and sound speeds each
+/// spanning less than 2^84 ≈ 2e25 in `f32`, 1e204 in `f64`, Mach numbers below 2^63), solved
+/// in the problem's own units; beyond it [`RiemannError::NotRepresentable`].
 ///
 /// ```
 /// use gdisph_kernel::IdealGas;
@@ -59,19 +63,23 @@ impl<T: Real> RiemannSolver<T> for Anrs {
 
     #[inline]
     fn solve(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<StarState<T>, RiemannError> {
-        if let Some(s) = special_case(gas, left, right) {
-            return super::star::finish(s);
-        }
-        let (p, u) = estimate(gas, left, right);
-        from_estimate(gas, left, right, p, u)
+        scale::solve(gas, left, right, |left, right| {
+            if let Some(s) = special_case(gas, left, right) {
+                return super::star::finish(s);
+            }
+            let (p, u) = estimate(gas, left, right);
+            from_estimate(gas, left, right, p, u)
+        })
     }
 
     #[inline]
     fn pressure_velocity(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<(T, T), RiemannError> {
-        if let Some(s) = special_case(gas, left, right) {
-            return super::star::finish(s).map(|s| (s.p, s.u));
-        }
-        let (p, u) = estimate(gas, left, right);
-        super::star::pressure_velocity_from_estimate(p, u)
+        scale::pressure_velocity(gas, left, right, |left, right| {
+            if let Some(s) = special_case(gas, left, right) {
+                return super::star::finish(s).map(|s| (s.p, s.u));
+            }
+            let (p, u) = estimate(gas, left, right);
+            super::star::pressure_velocity_from_estimate(p, u)
+        })
     }
 }

@@ -1,7 +1,7 @@
 //! The exact Riemann solver (Toro 2009, ch. 4).
 
 use super::star::{complete, complete_with, finish, half_gamma_plus_one, pow, special_case};
-use super::{Anrs, RiemannError, RiemannSolver, StarState, State, pvrs, trrs, tsrs};
+use super::{Anrs, RiemannError, RiemannSolver, StarState, State, pvrs, scale, trrs, tsrs};
 use crate::{IdealGas, Real};
 
 /// The exact solver: p* is the root of Toro's pressure function (Toro 2009 §4.2, eqs.
@@ -57,6 +57,14 @@ use crate::{IdealGas, Real};
 /// 2e-6 relative at worst, in `f32` (1.8 evaluations). u* and the rarefaction quantities at
 /// p* are taken from the last evaluation by a second-order expansion in the last step
 /// (exact to O(tolerance³)), so no further power is computed.
+///
+/// # Representable domain
+///
+/// It solves in the problem's units ([`super::scale`]) every problem whose densities,
+/// pressures and sound speeds each span less than 2^84 ≈ 2e25 in `f32` (1e204 in `f64`), with
+/// Mach numbers below 2^63, and answers [`RiemannError::NotRepresentable`] beyond; p* down to
+/// the smallest subnormal number and the star densities behind a rarefaction to a near vacuum
+/// (from y = (p*/p_K)^{G1}, which keeps its digits where p* has lost them) are kept.
 ///
 /// # Special cases
 ///
@@ -421,7 +429,13 @@ fn below_range<T: Real>(
     let (f_l, f_r) = (gas.g4 * (c_l - left.c()), gas.g4 * (c_r - right.c()));
     let u = T::lit(0.5) * (left.u() + right.u()) + T::lit(0.5) * (f_r - f_l);
     let p = if base > T::zero() { pow(base, gas.g3) } else { T::zero() };
-    let mut s = complete(gas, left, right, p.min(T::min_positive_value()), u, iterations);
+    // y_K = c*_K/c_K = (p*/p_K)^{G1}, which keeps its digits where p* has none.
+    let y = |c_star: T, c: T| if c > T::zero() { Some(c_star / c) } else { None };
+    let (y_l, y_r) = (y(c_l, left.c()), y(c_r, right.c()));
+    let p = p.min(T::min_positive_value());
+    let y_l = y_l.filter(|_| p <= left.p());
+    let y_r = y_r.filter(|_| p <= right.p());
+    let mut s = complete_with(gas, left, right, p, u, iterations, y_l, y_r);
     if s.left_wave == super::Wave::Rarefaction {
         s.left_speeds.tail = u - c_l;
     }
@@ -435,6 +449,14 @@ impl<T: Real> RiemannSolver<T> for Exact<T> {
     const NAME: &'static str = "exact";
 
     fn solve(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<StarState<T>, RiemannError> {
+        scale::solve(gas, left, right, |l, r| self.star(gas, l, r))
+    }
+}
+
+impl<T: Real> Exact<T> {
+    /// The star state in the units of `scale::solve`.
+    #[inline(always)]
+    fn star(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<StarState<T>, RiemannError> {
         if let Some(s) = special_case(gas, left, right) {
             return finish(s);
         }

@@ -2,7 +2,7 @@
 
 use super::flux::Conserved;
 use super::star::{finish, from_estimate, special_case};
-use super::{Anrs, Flux, RiemannError, RiemannSolver, StarState, State, pvrs, sample, tsrs};
+use super::{Anrs, Flux, RiemannError, RiemannSolver, StarState, State, pvrs, sample, scale, tsrs};
 use crate::{IdealGas, Real};
 
 /// How an HLL-type solver estimates the fastest left- and right-going signal speeds S_L, S_R.
@@ -82,6 +82,12 @@ pub(crate) fn wave_speeds<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>
 /// smears contacts: u* and p* are averages over the whole fan, so p* ≠ p_L = p_R across an
 /// isolated contact in general.
 ///
+/// Representable domain: that of [`super::scale`] (densities, pressures and sound speeds each
+/// spanning less than 2^84 ≈ 2e25 in `f32`, 1e204 in `f64`, Mach numbers below 2^63), solved
+/// in the problem's own units; beyond it [`RiemannError::NotRepresentable`]; an energy flux ρu³ that overflows in those units is
+/// `NotRepresentable` too, an answer that overflows in the caller's units
+/// [`RiemannError::Overflow`].
+///
 /// ```
 /// use gdisph_kernel::IdealGas;
 /// use gdisph_kernel::riemann::{Hll, RiemannSolver, Side, SpeedEstimate, State};
@@ -118,10 +124,22 @@ impl<T: Real> RiemannSolver<T> for Hll {
 
     #[inline]
     fn solve(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<StarState<T>, RiemannError> {
-        if let Some(s) = special_case(gas, left, right) {
+        scale::solve(gas, left, right, |l, r| self.star(gas, l, r))
+    }
+
+    #[inline]
+    fn flux(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<Flux<T>, RiemannError> {
+        scale::flux(gas, left, right, |l, r| self.intercell_flux(gas, l, r))
+    }
+}
+
+impl Hll {
+    /// The star state in the units of `scale::solve`.
+    #[inline(always)]
+    fn star<T: Real>(&self, gas: &IdealGas<T>, l: &State<T>, r: &State<T>) -> Result<StarState<T>, RiemannError> {
+        if let Some(s) = special_case(gas, l, r) {
             return finish(s);
         }
-        let (l, r) = (left, right);
         let (sl, sr) = wave_speeds(gas, l, r, self.speeds);
         // U_hll (Toro 2009 §10.3) arranged with m_K = ρ_K (S_K − u_K) so that the mirrored
         // problem is computed with exactly mirrored arithmetic.
@@ -136,8 +154,14 @@ impl<T: Real> RiemannSolver<T> for Hll {
         from_estimate(gas, l, r, p, u)
     }
 
-    #[inline]
-    fn flux(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<Flux<T>, RiemannError> {
+    /// The HLL flux in the units of `scale::flux`.
+    #[inline(always)]
+    fn intercell_flux<T: Real>(
+        &self,
+        gas: &IdealGas<T>,
+        left: &State<T>,
+        right: &State<T>,
+    ) -> Result<Flux<T>, RiemannError> {
         if let Some(s) = special_case(gas, left, right) {
             return Flux::euler(gas, &sample(gas, left, right, &finish(s)?, T::zero())).checked();
         }

@@ -3,7 +3,7 @@
 use super::flux::Conserved;
 use super::hll::wave_speeds;
 use super::star::{finish, from_estimate, special_case};
-use super::{Flux, RiemannError, RiemannSolver, SpeedEstimate, StarState, State, sample};
+use super::{Flux, RiemannError, RiemannSolver, SpeedEstimate, StarState, State, sample, scale};
 use crate::{IdealGas, Real};
 
 /// The HLLC solver (Toro, Spruce & Speares 1994; Toro 2009 §10.4): HLL with the contact
@@ -22,6 +22,10 @@ use crate::{IdealGas, Real};
 ///
 /// Guarantees: p* ≥ 0; exact for identical states and for an isolated contact or shear
 /// (u_L = u_R, p_L = p_R: S* = u, p* = p), up to round-off; S* ∈ [S_L, S_R].
+///
+/// Representable domain: that of [`super::scale`] (densities, pressures and sound speeds each
+/// spanning less than 2^84 ≈ 2e25 in `f32`, 1e204 in `f64`, Mach numbers below 2^63), solved
+/// in the problem's own units; beyond it [`RiemannError::NotRepresentable`].
 ///
 /// ```
 /// use gdisph_kernel::IdealGas;
@@ -71,6 +75,29 @@ impl<T: Real> RiemannSolver<T> for Hllc {
 
     #[inline]
     fn solve(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<StarState<T>, RiemannError> {
+        scale::solve(gas, left, right, |l, r| self.star(gas, l, r))
+    }
+
+    #[inline]
+    fn pressure_velocity(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<(T, T), RiemannError> {
+        scale::pressure_velocity(gas, left, right, |l, r| self.star_pressure_velocity(gas, l, r))
+    }
+
+    #[inline]
+    fn flux(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<Flux<T>, RiemannError> {
+        scale::flux(gas, left, right, |l, r| self.intercell_flux(gas, l, r))
+    }
+}
+
+impl Hllc {
+    /// The star state in the units of `scale::solve`.
+    #[inline(always)]
+    fn star<T: Real>(
+        &self,
+        gas: &IdealGas<T>,
+        left: &State<T>,
+        right: &State<T>,
+    ) -> Result<StarState<T>, RiemannError> {
         if let Some(s) = special_case(gas, left, right) {
             return finish(s);
         }
@@ -80,8 +107,14 @@ impl<T: Real> RiemannSolver<T> for Hllc {
         from_estimate(gas, left, right, p, w.s_star)
     }
 
-    #[inline]
-    fn pressure_velocity(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<(T, T), RiemannError> {
+    /// (p*, u*) in the units of `scale::pressure_velocity`.
+    #[inline(always)]
+    fn star_pressure_velocity<T: Real>(
+        &self,
+        gas: &IdealGas<T>,
+        left: &State<T>,
+        right: &State<T>,
+    ) -> Result<(T, T), RiemannError> {
         if let Some(s) = special_case(gas, left, right) {
             return super::star::finish(s).map(|s| (s.p, s.u));
         }
@@ -92,8 +125,14 @@ impl<T: Real> RiemannSolver<T> for Hllc {
         super::star::pressure_velocity_from_estimate(p, u)
     }
 
-    #[inline]
-    fn flux(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<Flux<T>, RiemannError> {
+    /// The HLLC flux in the units of `scale::flux`.
+    #[inline(always)]
+    fn intercell_flux<T: Real>(
+        &self,
+        gas: &IdealGas<T>,
+        left: &State<T>,
+        right: &State<T>,
+    ) -> Result<Flux<T>, RiemannError> {
         if let Some(s) = special_case(gas, left, right) {
             return Flux::euler(gas, &sample(gas, left, right, &finish(s)?, T::zero())).checked();
         }

@@ -30,6 +30,13 @@
 //! mirror image of a problem (swap the states, negate the velocities) gives bit for bit the
 //! same p* and the negated u*: the SPH schemes rely on p*_ij = p*_ji.
 //!
+//! Every solver solves in the problem's own units ([`scale`]: densities, pressures and
+//! velocities divided by powers of two taken from the problem, the answer multiplied back),
+//! so that `f32` is as trustworthy as `f64`: a problem inside the float type's representable
+//! domain (data spanning less than about 2e25 in `f32`, 1e204 in `f64`) is answered as
+//! accurately as its conditioning allows, one outside it with
+//! [`RiemannError::NotRepresentable`], never with a number that an underflow made wrong.
+//!
 //! For run-time selection use [`SolverKind`] (with [`SolverKind::visit`] for monomorphised
 //! loops) or the enum wrapper [`AnySolver`].
 //!
@@ -63,6 +70,7 @@ pub mod laws;
 mod pvrs;
 pub mod reference;
 mod sample;
+pub mod scale;
 mod star;
 mod trrs;
 mod tsrs;
@@ -159,6 +167,43 @@ pub enum RiemannError {
         /// The state whose sound speed overflows, or `None` for the solution.
         side: Option<Side>,
     },
+    /// The problem is valid but cannot be solved in the float type: even in its own units
+    /// (see the scaling of every solver, `riemann::scale`), its data or the intermediate
+    /// quantities of the solution span more of the exponent range than the type has, so any
+    /// answer would be a silently wrong number (a sound speed or a star density underflowed
+    /// to 0, a pressure function overflowed). Solve it in a wider type (`f64`).
+    NotRepresentable(Unrepresentable),
+}
+
+/// Why a Riemann problem is not representable in a float type
+/// ([`RiemannError::NotRepresentable`]; the domain is derived in `riemann::scale`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Unrepresentable {
+    /// ρ_max/ρ_min is beyond the range that the type can hold in one computation.
+    DensityRatio,
+    /// p_max/p_min is beyond that range.
+    PressureRatio,
+    /// A sound speed squared c_K² = γp_K/ρ_K, in the problem's units, is beyond that range
+    /// (c_L/c_R or the ratios of density and pressure across the states are too large).
+    SoundSpeed,
+    /// A velocity is too large against the problem's velocity unit √(p/ρ).
+    Velocity,
+    /// The star region overflowed in the problem's own units (p*/p_K or the velocities of
+    /// the solution are beyond the type's range).
+    StarRegion,
+}
+
+impl Unrepresentable {
+    /// What is out of range, for messages.
+    pub fn what(self) -> &'static str {
+        match self {
+            Unrepresentable::DensityRatio => "the density ratio rho_max/rho_min",
+            Unrepresentable::PressureRatio => "the pressure ratio p_max/p_min",
+            Unrepresentable::SoundSpeed => "a sound speed squared gamma p/rho in the problem's units",
+            Unrepresentable::Velocity => "a velocity in units of sqrt(p/rho)",
+            Unrepresentable::StarRegion => "the star region in the problem's units",
+        }
+    }
 }
 
 impl fmt::Display for RiemannError {
@@ -179,6 +224,12 @@ impl fmt::Display for RiemannError {
                 write!(f, "the {side} sound speed sqrt(gamma p / rho) overflows the float type")
             }
             RiemannError::Overflow { side: None } => f.write_str("the star-region solution overflows the float type"),
+            RiemannError::NotRepresentable(why) => write!(
+                f,
+                "the problem is not representable in this float type: {} spans more of its exponent \
+                 range than one solve can hold, even in the problem's own units (use f64)",
+                why.what()
+            ),
         }
     }
 }

@@ -1,7 +1,7 @@
 //! The primitive-variable Riemann solver (PVRS).
 
 use super::star::{from_estimate, special_case};
-use super::{RiemannError, RiemannSolver, StarState, State};
+use super::{RiemannError, RiemannSolver, StarState, State, scale};
 use crate::{IdealGas, Real};
 
 /// The primitive-variable Riemann solver (Toro 2009 §9.3, eq. 9.20): the Euler equations in
@@ -17,6 +17,10 @@ use crate::{IdealGas, Real};
 /// the jump for weak waves (the case of neighbouring SPH particles); no powers or roots,
 /// so it is the cheapest solver. It underestimates strong shocks and is wrong for strong
 /// rarefactions (which is why [`super::Anrs`] uses it only for weak jumps).
+///
+/// Representable domain: that of [`super::scale`] (densities, pressures and sound speeds each
+/// spanning less than 2^84 ≈ 2e25 in `f32`, 1e204 in `f64`, Mach numbers below 2^63), solved
+/// in the problem's own units; beyond it [`RiemannError::NotRepresentable`].
 ///
 /// ```
 /// use gdisph_kernel::IdealGas;
@@ -49,19 +53,23 @@ impl<T: Real> RiemannSolver<T> for Pvrs {
 
     #[inline]
     fn solve(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<StarState<T>, RiemannError> {
-        if let Some(s) = special_case(gas, left, right) {
-            return super::star::finish(s);
-        }
-        let (p, u) = estimate(left, right);
-        from_estimate(gas, left, right, p, u)
+        scale::solve(gas, left, right, |left, right| {
+            if let Some(s) = special_case(gas, left, right) {
+                return super::star::finish(s);
+            }
+            let (p, u) = estimate(left, right);
+            from_estimate(gas, left, right, p, u)
+        })
     }
 
     #[inline]
     fn pressure_velocity(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<(T, T), RiemannError> {
-        if let Some(s) = special_case(gas, left, right) {
-            return super::star::finish(s).map(|s| (s.p, s.u));
-        }
-        let (p, u) = estimate(left, right);
-        super::star::pressure_velocity_from_estimate(p, u)
+        scale::pressure_velocity(gas, left, right, |left, right| {
+            if let Some(s) = special_case(gas, left, right) {
+                return super::star::finish(s).map(|s| (s.p, s.u));
+            }
+            let (p, u) = estimate(left, right);
+            super::star::pressure_velocity_from_estimate(p, u)
+        })
     }
 }

@@ -173,11 +173,22 @@ pub(crate) fn side_wave<T: Real>(
             let x = p / s.p();
             let y = match y {
                 Some(y) => y,
+                // (p*/p_K)^{G1} without forming a ratio below the normal range, where it has
+                // lost its digits (or underflowed to 0 while p* has not).
+                None if x < T::min_positive_value() => pow(p, gas.g1) / pow(s.p(), gas.g1),
                 None => pow(x, gas.g1),
             };
-            // (p*/p_K)^{1/γ} = x / y², since 1/γ = 1 − 2 G1.
-            let yy = y * y;
-            (if yy > zero { s.rho() * (x / yy) } else { zero }, s.c() * y)
+            // (p*/p_K)^{1/γ} = x / y², since 1/γ = 1 − 2 G1; where x is below the smallest
+            // normal number it has lost digits (to 0 for p*/p_K below the smallest
+            // subnormal, with ρ*_K far above it: ρ*_K/ρ_K = x^{1/γ}), and
+            // (p*/p_K)^{1/γ} = y^{G4} instead (1/γ = G1·G4), from y, which keeps them.
+            let rho = if x >= T::min_positive_value() {
+                let yy = y * y;
+                if yy > zero { s.rho() * (x / yy) } else { zero }
+            } else {
+                s.rho() * pow(y, gas.g4)
+            };
+            (rho, s.c() * y)
         } else {
             (zero, zero)
         };

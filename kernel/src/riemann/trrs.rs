@@ -1,7 +1,7 @@
 //! The two-rarefaction Riemann solver (TRRS).
 
 use super::star::{from_estimate, pow, special_case};
-use super::{RiemannError, RiemannSolver, StarState, State};
+use super::{RiemannError, RiemannSolver, StarState, State, scale};
 use crate::{IdealGas, Real};
 
 /// The two-rarefaction Riemann solver (Toro 2009 §9.4.1, eq. 9.36): both waves are assumed
@@ -18,6 +18,12 @@ use crate::{IdealGas, Real};
 /// rarefactions; the vacuum condition is the exact one. When there is a shock, p* is too high
 /// (the rarefaction branch lies below the shock branch of the pressure function above p_K),
 /// grossly so for strong shocks; [`RiemannError::Overflow`] if that estimate overflows.
+///
+/// Representable domain: that of [`super::scale`] (densities, pressures and sound speeds each
+/// spanning less than 2^84 ≈ 2e25 in `f32`, 1e204 in `f64`, Mach numbers below 2^63), solved
+/// in the problem's own units; beyond it [`RiemannError::NotRepresentable`]; a two-rarefaction estimate that
+/// overflows, (·)^{G3} of a strong collision, is [`RiemannError::NotRepresentable`] in the
+/// problem's units.
 ///
 /// ```
 /// use gdisph_kernel::IdealGas;
@@ -62,19 +68,23 @@ impl<T: Real> RiemannSolver<T> for Trrs {
 
     #[inline]
     fn solve(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<StarState<T>, RiemannError> {
-        if let Some(s) = special_case(gas, left, right) {
-            return super::star::finish(s);
-        }
-        let (p, u) = estimate(gas, left, right);
-        from_estimate(gas, left, right, p, u)
+        scale::solve(gas, left, right, |left, right| {
+            if let Some(s) = special_case(gas, left, right) {
+                return super::star::finish(s);
+            }
+            let (p, u) = estimate(gas, left, right);
+            from_estimate(gas, left, right, p, u)
+        })
     }
 
     #[inline]
     fn pressure_velocity(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<(T, T), RiemannError> {
-        if let Some(s) = special_case(gas, left, right) {
-            return super::star::finish(s).map(|s| (s.p, s.u));
-        }
-        let (p, u) = estimate(gas, left, right);
-        super::star::pressure_velocity_from_estimate(p, u)
+        scale::pressure_velocity(gas, left, right, |left, right| {
+            if let Some(s) = special_case(gas, left, right) {
+                return super::star::finish(s).map(|s| (s.p, s.u));
+            }
+            let (p, u) = estimate(gas, left, right);
+            super::star::pressure_velocity_from_estimate(p, u)
+        })
     }
 }

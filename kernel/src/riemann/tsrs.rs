@@ -1,7 +1,7 @@
 //! The two-shock Riemann solver (TSRS).
 
 use super::star::{from_estimate, half_gamma_plus_one, special_case};
-use super::{RiemannError, RiemannSolver, StarState, State, pvrs};
+use super::{RiemannError, RiemannSolver, StarState, State, pvrs, scale};
 use crate::{IdealGas, Real};
 
 /// The two-shock Riemann solver (Toro 2009 §9.4.2, eq. 9.42): both waves are assumed to be
@@ -13,12 +13,16 @@ use crate::{IdealGas, Real};
 /// A_K = 2/((γ + 1)ρ_K), B_K = (γ − 1)/(γ + 1)·p_K, and
 /// u* = ½(u_L + u_R) + ½[(p* − p_R) g_R − (p* − p_L) g_L] (Toro 2009 §9.4.2).
 ///
-/// p₀ is max(p_PVRS, 0) (at least ε·max(p_L, p_R) next to a cold state, so that g_K stays
-/// finite), and p* is clamped to p* ≥ 0. g_K is evaluated as 1/(√(ρ_K(γ + 1)/2)·√(p₀ + B_K)) so that it does
+/// p₀ is max(p_PVRS, 0) (at least 2^−24·max(p_L, p_R) next to a cold state, so that g_K
+/// stays finite), and p* is clamped to p* ≥ 0. g_K is evaluated as 1/(√(ρ_K(γ + 1)/2)·√(p₀ + B_K)) so that it does
 /// not overflow in `f32` for very small ρ_K p₀.
 ///
 /// Guarantees: p* ≥ 0; accurate for shocks, strong ones included (the main use of TSRS
 /// inside [`super::Anrs`]); exact for identical states. Poor for strong rarefactions.
+///
+/// Representable domain: that of [`super::scale`] (densities, pressures and sound speeds each
+/// spanning less than 2^84 ≈ 2e25 in `f32`, 1e204 in `f64`, Mach numbers below 2^63), solved
+/// in the problem's own units; beyond it [`RiemannError::NotRepresentable`].
 ///
 /// ```
 /// use gdisph_kernel::IdealGas;
@@ -34,17 +38,23 @@ use crate::{IdealGas, Real};
 pub struct Tsrs;
 
 /// The linearisation pressure p₀ from a PVRS estimate: max(p_PVRS, 0), except that with a
-/// cold state (p_K = 0) it is at least ε·max(p_L, p_R) (and the smallest positive normal
-/// number), so that g_K = √(A_K/(p₀ + B_K)) stays finite.
+/// cold state (p_K = 0) it is at least [`COLD_LINEARISATION`]·max(p_L, p_R) (and the
+/// smallest positive normal number), so that g_K = √(A_K/(p₀ + B_K)) stays finite.
 #[inline(always)]
 pub(crate) fn linearisation_pressure<T: Real>(p_pvrs: T, l: &State<T>, r: &State<T>) -> T {
     let p0 = p_pvrs.max(T::zero());
     if p0 > T::zero() || l.p().min(r.p()) > T::zero() {
         p0
     } else {
-        (T::epsilon() * l.p().max(r.p())).max(T::min_positive_value())
+        (T::lit(COLD_LINEARISATION) * l.p().max(r.p())).max(T::min_positive_value())
     }
 }
+
+/// The fraction of max(p_L, p_R) that TSRS linearises about next to a cold state when the
+/// PVRS pressure is not positive: 2^−24 in every precision (it was ε, which made the `f32`
+/// and `f64` answers to the same problem different approximations, 12.7 against 5.6e-4 for
+/// p_L = 900 expanding into a cold state).
+pub(crate) const COLD_LINEARISATION: f64 = 1.0 / (1u64 << 24) as f64;
 
 /// g_K = √(A_K/(p₀ + B_K)) (Toro 2009 eq. 9.42), as 1/(√(ρ_K (γ+1)/2) √(p₀ + B_K)).
 #[inline(always)]
@@ -68,21 +78,25 @@ impl<T: Real> RiemannSolver<T> for Tsrs {
 
     #[inline]
     fn solve(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<StarState<T>, RiemannError> {
-        if let Some(s) = special_case(gas, left, right) {
-            return super::star::finish(s);
-        }
-        let p0 = linearisation_pressure(pvrs::estimate(left, right).0, left, right);
-        let (p, u) = estimate(gas, left, right, p0);
-        from_estimate(gas, left, right, p, u)
+        scale::solve(gas, left, right, |left, right| {
+            if let Some(s) = special_case(gas, left, right) {
+                return super::star::finish(s);
+            }
+            let p0 = linearisation_pressure(pvrs::estimate(left, right).0, left, right);
+            let (p, u) = estimate(gas, left, right, p0);
+            from_estimate(gas, left, right, p, u)
+        })
     }
 
     #[inline]
     fn pressure_velocity(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<(T, T), RiemannError> {
-        if let Some(s) = special_case(gas, left, right) {
-            return super::star::finish(s).map(|s| (s.p, s.u));
-        }
-        let p0 = linearisation_pressure(pvrs::estimate(left, right).0, left, right);
-        let (p, u) = estimate(gas, left, right, p0);
-        super::star::pressure_velocity_from_estimate(p, u)
+        scale::pressure_velocity(gas, left, right, |left, right| {
+            if let Some(s) = special_case(gas, left, right) {
+                return super::star::finish(s).map(|s| (s.p, s.u));
+            }
+            let p0 = linearisation_pressure(pvrs::estimate(left, right).0, left, right);
+            let (p, u) = estimate(gas, left, right, p0);
+            super::star::pressure_velocity_from_estimate(p, u)
+        })
     }
 }

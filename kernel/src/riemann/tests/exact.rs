@@ -245,6 +245,29 @@ fn extreme_ratios_and_tiny_densities_stay_finite() {
                                     assert!(all.iter().all(|x| x.is_finite()) && s.p >= 0.0, "{k}: {s:?}");
                                 }
                                 Err(RiemannError::Overflow { side: None }) if k != SolverKind::Exact => {}
+                                // Ratios beyond 2^(2K) (riemann::scale: 2^680 ≈ 1e204 in f64):
+                                // outside the representable domain, a typed error.
+                                Err(RiemannError::NotRepresentable(_)) => {
+                                    // Some ratio spans more than 100 decades: of the densities,
+                                    // the pressures, the squared sound speeds, or a velocity
+                                    // squared against p/ρ (decades as log10, no underflow).
+                                    let lg = |x: f64| if x > 0.0 { x.log10() } else { f64::NAN };
+                                    let span =
+                                        |a: f64, b: f64| if a.is_nan() || b.is_nan() { 0.0 } else { (a - b).abs() };
+                                    let c2 = |rho: f64, p: f64| lg(p) - lg(rho);
+                                    let mach2 = |u: f64, rho: f64, p: f64| {
+                                        let m = 2.0 * lg(u.abs()) - c2(rho, p);
+                                        if m.is_nan() { 0.0 } else { m }
+                                    };
+                                    let decades = [
+                                        span(lg(rho_l), lg(rho_r)),
+                                        span(lg(p_l), lg(p_r)),
+                                        span(c2(rho_l, p_l), c2(rho_r, p_r)),
+                                        mach2(u_l, rho_l, p_l.max(p_r)),
+                                        mach2(u_r, rho_r, p_l.max(p_r)),
+                                    ];
+                                    assert!(decades.iter().any(|&d| d > 100.0), "{k}: {l:?} {r:?}");
+                                }
                                 Err(e) => panic!("{k}: {e} for {l:?} {r:?}"),
                             }
                         }

@@ -12,6 +12,7 @@ use std::vec::Vec;
 mod approximate;
 mod exact;
 mod properties;
+mod representable;
 mod sampling;
 mod selection;
 mod toro;

@@ -1,0 +1,195 @@
+//! Solving in the problem's own units (`riemann::scale`): the `f32` problems of issue 16 that
+//! every solver used to get wrong, each now answered correctly or with
+//! `RiemannError::NotRepresentable`, and the scaled solve equal to the unscaled one.
+
+use super::*;
+use crate::riemann::scale::Units;
+use proptest::prelude::*;
+use std::format;
+use std::string::ToString;
+
+/// Every solver in precision `T`.
+fn solvers<T: Real>() -> impl Iterator<Item = (SolverKind, AnySolver<T>)> {
+    SolverKind::ALL.into_iter().map(|k| (k, k.solver::<T>()))
+}
+
+/// Identical states far from 1 (c² = γp/ρ ≈ 6e-47 underflows in `f32`) give that state: every
+/// solver used to answer p* = 0. In the problem's units the states are (≈1, 0, ≈1), so p* is
+/// p to round-off: exactly for the solvers that claim it, 16ε(1 + G3) relative for the others
+/// (TRRS's (p^{G1})^{G3} amplifies the power's rounding by G3 = 4; the fuzzer's bound).
+#[test]
+fn identical_states_far_from_one_give_that_state_in_f32() {
+    let gas = super::gas::<f32>(2.0);
+    let s = st(&gas, Side::Left, 7e25, 0.0, 2e-21);
+    let t = st(&gas, Side::Right, 7e25, 0.0, 2e-21);
+    let tol = 16.0 * f32::EPSILON as f64 * 5.0;
+    for (k, solver) in solvers::<f32>() {
+        let star = solver.solve(&gas, &s, &t).unwrap();
+        assert_close(&format!("{k} p*"), star.p as f64, s.p() as f64, tol, s.p() as f64);
+        assert_eq!(star.u, 0.0, "{k}");
+        assert_close(&format!("{k} rho*_L"), star.rho_left as f64, 7e25, tol, 7e25);
+    }
+}
+
+/// A rarefaction to a near vacuum, p* = 2.9e-45 (the smallest `f32` subnormals): ρ*_R ≈ 4.6e-31
+/// is representable and must not be 0 (it was: (p*/p_K)^{1/γ} underflowed). How close it can
+/// be is set by the conditioning, not by the range: p*^{G1} ∝ c_L + c_R − G7 Δu, a difference
+/// 3e-8 times its terms, below `f32`'s ε, so the `f32` star densities are only good to a factor
+/// (they come from the same p*^{G1}): within 3× of `f64`'s, and positive.
+#[test]
+fn near_vacuum_star_densities_are_positive_in_f32() {
+    let (l, r) = ((0.008973005, -57.02269, 1.82797524), (2.244237, 31.19503, 31.29649));
+    let gas = super::gas::<f32>(1.5);
+    let (a, b) = (st(&gas, Side::Left, l.0, l.1, l.2), st(&gas, Side::Right, r.0, r.1, r.2));
+    let g64 = super::gas::<f64>(1.5);
+    let (a64, b64) = (
+        st(&g64, Side::Left, a.rho() as f64, a.u() as f64, a.p() as f64),
+        st(&g64, Side::Right, b.rho() as f64, b.u() as f64, b.p() as f64),
+    );
+    let e = Exact::default().solve(&g64, &a64, &b64).unwrap();
+    assert!(e.rho_right > 1e-31 && e.p < 1e-44, "{e:?}");
+    for (k, solver) in solvers::<f32>() {
+        let s = solver.solve(&gas, &a, &b).unwrap();
+        assert_eq!(laws::positivity(&gas, &a, &b, &s), Ok(()), "{k}: {s:?}");
+    }
+    let s = Exact::default().solve(&gas, &a, &b).unwrap();
+    for (got, want) in [(s.rho_left, e.rho_left), (s.rho_right, e.rho_right)] {
+        let ratio = got as f64 / want;
+        assert!(ratio > 1.0 / 3.0 && ratio < 3.0, "{s:?} against {e:?}");
+    }
+}
+
+/// A light gas hitting a dense one at 1.4e19 times its sound speed: p* = 6e21 is representable
+/// in `f32`, but ρ_L u_R² (4e38) is not in the caller's units, so the exact solver reported an
+/// overflow. In the problem's units it is solved (p* to 4ε(1 + G3) relative, u* = −6.3e10 to the
+/// rounding ε·|Δu| = 2.4e12 of the velocities it is a difference of); every other solver
+/// answers or says NotRepresentable, never Overflow.
+#[test]
+fn a_fast_collision_is_solved_not_a_false_overflow_in_f32() {
+    let gas = super::gas::<f32>(2.0);
+    let (a, b) = (st(&gas, Side::Left, 1.0, 0.0, 1.0), st(&gas, Side::Right, 1e-17, -2e19, 1.0));
+    let g64 = super::gas::<f64>(2.0);
+    let (a64, b64) = (st(&g64, Side::Left, 1.0, 0.0, 1.0), st(&g64, Side::Right, b.rho() as f64, b.u() as f64, 1.0));
+    let e = Exact::default().solve(&g64, &a64, &b64).unwrap();
+    let s = Exact::default().solve(&gas, &a, &b).unwrap();
+    let eps = f32::EPSILON as f64;
+    assert_close("p*", s.p as f64, e.p, 4.0 * eps * 5.0, e.p);
+    assert_close("u*", s.u as f64, e.u, 4.0 * eps, 2e19);
+    for (k, solver) in solvers::<f32>() {
+        match solver.solve(&gas, &a, &b) {
+            Ok(s) => assert_eq!(laws::finite(&s), Ok(()), "{k}"),
+            Err(RiemannError::NotRepresentable(_)) => {}
+            Err(e) => panic!("{k}: {e}"),
+        }
+    }
+}
+
+/// A shock from p = 2.6e-8 into p = 2e-28 (densities 9e-28, 1e-25) at Δu = 2e10: A_K ≈ 1e25
+/// and 1e27 against B_K ≈ 3e-29 and p* ≈ 8e-11 put the terms of the pressure function near the
+/// ends of `f32`'s range, and the exact answer broke the residual and the Rankine–Hugoniot
+/// conditions. Now p* is `f64`'s to 8ε(1 + G3) relative (G3 = 8.7 for
+/// γ = 1.3) and the residual of Toro's pressure function (in `f64`) is at the fuzzer's bound
+/// scale, 32ε times its terms.
+#[test]
+fn a_shock_between_tiny_pressures_is_a_root_in_f32() {
+    let gas = super::gas::<f32>(1.3);
+    let (a, b) = (st(&gas, Side::Left, 1e-25, 0.0, 2e-28), st(&gas, Side::Right, 9e-28, 2e10, 2.6e-8));
+    let (lp, rp) = (laws::widen(&a), laws::widen(&b));
+    let g = gas.gamma() as f64;
+    let g64 = super::gas::<f64>(g);
+    let (a64, b64) = (st(&g64, Side::Left, lp.rho, lp.u, lp.p), st(&g64, Side::Right, rp.rho, rp.u, rp.p));
+    let e = Exact::default().solve(&g64, &a64, &b64).unwrap();
+    let s = Exact::default().solve(&gas, &a, &b).unwrap();
+    let eps = f32::EPSILON as f64;
+    assert_close("p*", s.p as f64, e.p, 8.0 * eps * (1.0 + 2.0 * g / (g - 1.0)), e.p);
+    let res = laws::residual(g, &lp, &rp, s.p as f64);
+    assert!(res.f.abs() <= 32.0 * eps * (res.scale(g) + res.p_df), "{res:?}");
+    for (k, solver) in solvers::<f32>() {
+        let s = solver.solve(&gas, &a, &b).unwrap();
+        assert_eq!(laws::positivity(&gas, &a, &b, &s), Ok(()), "{k}");
+    }
+}
+
+/// Densities 1e60 apart cannot be held by one `f32` computation (K = 42 binades either side of
+/// the problem's unit): every solver says so, with the reason; `f64` solves the same problem.
+#[test]
+fn ratios_beyond_the_domain_are_not_representable_in_f32_but_solved_in_f64() {
+    let gas = super::gas::<f32>(1.4);
+    let (a, b) = (st(&gas, Side::Left, 1e30, 0.0, 1.0), st(&gas, Side::Right, 1e-30, 0.0, 1.0));
+    for (k, solver) in solvers::<f32>() {
+        let e = solver.solve(&gas, &a, &b).unwrap_err();
+        assert_eq!(e, RiemannError::NotRepresentable(Unrepresentable::DensityRatio), "{k}");
+        assert_eq!(solver.pressure_velocity(&gas, &a, &b).unwrap_err(), e, "{k}");
+        assert!(e.to_string().contains("not representable in this float type"), "{e}");
+    }
+    let g64 = super::gas::<f64>(1.4);
+    let (a, b) = (st(&g64, Side::Left, 1e30, 0.0, 1.0), st(&g64, Side::Right, 1e-30, 0.0, 1.0));
+    for (k, solver) in solvers::<f64>() {
+        assert!(solver.solve(&g64, &a, &b).is_ok(), "{k}");
+    }
+}
+
+/// The units are symmetric in the states, powers of two with an even b − a, and the same for
+/// a problem scaled by ρ × 4^i, p × 4^j (shifted by 2i, 2j).
+#[test]
+fn units_are_symmetric_and_follow_exact_scalings() {
+    let gas = super::gas::<f32>(1.4);
+    let (a, b) = (st(&gas, Side::Left, 3e20, 1.0, 5e-9), st(&gas, Side::Right, 7e10, -2.0, 0.0));
+    let u = Units::of(&a, &b).unwrap();
+    assert_eq!((u.pressure - u.density) % 2, 0);
+    let (ma, mb) = laws::mirrored(&a, &b);
+    assert_eq!(Units::of(&ma, &mb), Some(u));
+    let (sa, sb) = laws::scaled(&gas, &a, &b, 4f32.powi(3), 4f32.powi(-5)).unwrap();
+    let v = Units::of(&sa, &sb).unwrap();
+    assert_eq!((v.density, v.pressure), (u.density + 6, u.pressure - 10));
+    let vac = State::new(&gas, Side::Right, 0.0, 0.0, 0.0).unwrap();
+    assert_eq!(Units::of(&vac, &vac), None);
+}
+
+/// The scaled solve of a problem in the fast path's range, multiplied back, against the
+/// direct solve: the scaling is exact (powers of two), so the two differ only where a power
+/// rounds differently (TRRS's p_K^{G1} and (·)^{G3}, the exact solver's z = p^{1/n}): within
+/// 64ε(1 + G3) of p* and of the velocity scale, in both precisions.
+fn scaled_equals_unscaled<T: Real>(g: f64, l: (f64, f64, f64), r: (f64, f64, f64)) -> Result<(), TestCaseError> {
+    let gas = super::gas::<T>(g);
+    let (a, b) = (st(&gas, Side::Left, l.0, l.1, l.2), st(&gas, Side::Right, r.0, r.1, r.2));
+    let units = Units::of(&a, &b).unwrap();
+    let (sa, sb) = (units.state(&gas, &a).unwrap(), units.state(&gas, &b).unwrap());
+    let eps = T::epsilon().as_f64();
+    let k = 64.0 * eps * (1.0 + 2.0 * g / (g - 1.0));
+    let vel = a.u().abs().as_f64() + b.u().abs().as_f64() + a.c().as_f64() + b.c().as_f64();
+    for (kind, solver) in solvers::<T>() {
+        let (Ok(x), Ok(y)) = (solver.solve(&gas, &a, &b), solver.solve(&gas, &sa, &sb)) else {
+            continue; // an approximate estimate that overflows does so in both
+        };
+        let y = units.star(y);
+        let (xp, yp) = (x.p.as_f64(), y.p.as_f64());
+        prop_assert!(
+            (xp - yp).abs() <= k * xp.max(a.p().as_f64().max(b.p().as_f64()) * 1e-30) + 1e-300,
+            "{kind} p* {xp} {yp}"
+        );
+        prop_assert!((x.u.as_f64() - y.u.as_f64()).abs() <= k * vel, "{kind} u* {} {}", x.u, y.u);
+    }
+    Ok(())
+}
+
+fn state_strategy() -> impl Strategy<Value = (f64, f64, f64)> {
+    (-3.0..3.0f64, -3.0..3.0f64, -2.0..2.0f64).prop_map(|(r, p, m)| {
+        let (rho, p) = (10f64.powf(r), 10f64.powf(p));
+        (rho, m * (1.4 * p / rho).sqrt(), p)
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 512, ..ProptestConfig::default() })]
+
+    #[test]
+    fn scaled_solve_equals_unscaled_solve(
+        g in prop_oneof![Just(1.4), Just(5.0 / 3.0), 1.05..3.0f64],
+        l in state_strategy(),
+        r in state_strategy(),
+    ) {
+        scaled_equals_unscaled::<f64>(g, l, r)?;
+        scaled_equals_unscaled::<f32>(g, l, r)?;
+    }
+}
