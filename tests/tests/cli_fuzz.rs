@@ -31,6 +31,22 @@ fn a_seeded_run_of_every_solver_breaks_no_law_and_has_the_keys() {
 }
 
 #[test]
+fn an_f32_run_breaks_no_law_and_counts_the_not_representable_problems_per_family() {
+    // Issue 16's run: 294 broken laws before the solvers solved in the problem's own units.
+    let v = json(&["fuzz", "riemann", "--cases", "20000", "--seed", "3", "--precision", "f32", "--json"]);
+    assert_eq!(v["failures"], 0, "{v}");
+    for (name, s) in v["solvers"].as_object().expect("solvers") {
+        let n = s["not_representable"].as_u64().expect("not_representable");
+        let by = s["not_representable_by_family"].as_object().expect("not_representable_by_family");
+        // Only the 60-decade family leaves f32's domain (about half of its 5 % of the cases).
+        assert!(n > 100 && n < 1000, "{name}: {n}");
+        assert_eq!(by.values().map(|x| x.as_u64().expect("a count")).sum::<u64>(), n, "{name}: {s}");
+        assert!(by.contains_key("extreme"), "{name}: {s}");
+        assert_eq!(s["precisions"]["f32"]["not_representable"], n, "{name}");
+    }
+}
+
+#[test]
 fn the_report_does_not_depend_on_the_thread_count() {
     // (In both precisions, f32 findings and their shrinking included: the exit code is that
     // of the findings; the report must not depend on the threads either way.)

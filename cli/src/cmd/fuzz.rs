@@ -145,6 +145,19 @@ fn failure_json(solver: &str, f: &Failure) -> Value {
     })
 }
 
+/// The families with not-representable cases, by name.
+fn not_representable_by_family(t: &Tally) -> Vec<(&'static str, u64)> {
+    fuzz::cases::FAMILIES
+        .iter()
+        .map(|(f, _)| (f.name(), t.not_representable_by_family[f.index()]))
+        .filter(|&(_, n)| n > 0)
+        .collect()
+}
+
+fn not_representable_json(t: &Tally) -> Value {
+    Value::Object(not_representable_by_family(t).into_iter().map(|(f, n)| (f.to_owned(), json!(n))).collect())
+}
+
 fn tally_json(t: &Tally) -> Value {
     let laws: serde_json::Map<String, Value> = Law::ALL
         .iter()
@@ -163,6 +176,8 @@ fn tally_json(t: &Tally) -> Value {
         "non_finite": t.non_finite,
         "overflow": t.overflow,
         "unrepresentable": t.unrepresentable,
+        "not_representable": t.not_representable,
+        "not_representable_by_family": not_representable_json(t),
         "ill_conditioned": t.ill_conditioned,
         "galilean_unresolved": t.unresolved,
         "laws_broken": laws,
@@ -220,13 +235,14 @@ fn print_table(
     )?;
     writeln!(
         out,
-        "{:<6} {:<4} {:>11} {:>8} {:>10} {:>9} {:>9} {:>10} {:>10} {:>10} {:>10} {:>10}",
+        "{:<6} {:<4} {:>11} {:>8} {:>10} {:>9} {:>9} {:>9} {:>10} {:>10} {:>10} {:>10} {:>10}",
         "solver",
         "prec",
         "cases",
         "failures",
         "non-finite",
         "overflow",
+        "not-repr",
         "skipped",
         "p* max",
         "p* p50",
@@ -238,13 +254,14 @@ fn print_table(
         for (p, t) in &s.tallies {
             writeln!(
                 out,
-                "{:<6} {:<4} {:>11} {:>8} {:>10} {:>9} {:>9} {:>10.3e} {:>10.3e} {:>10.3e} {:>10.3e} {:>10.3e}",
+                "{:<6} {:<4} {:>11} {:>8} {:>10} {:>9} {:>9} {:>9} {:>10.3e} {:>10.3e} {:>10.3e} {:>10.3e} {:>10.3e}",
                 s.name,
                 p,
                 t.cases,
                 t.failures,
                 t.non_finite,
                 t.overflow,
+                t.not_representable,
                 t.unrepresentable,
                 t.err_p.max(),
                 t.err_p.quantile(0.5),
@@ -257,8 +274,18 @@ fn print_table(
     writeln!(
         out,
         "(p* and u* errors: against the exact solver; for exact, its Newton estimate |f(p*)|/(p* f'(p*)). \
-         u* errors relative to c_L + c_R + |u_R - u_L|.)"
+         u* errors relative to c_L + c_R + |u_R - u_L|. not-repr: answered 'not representable in this \
+         float type' (counted in cases, not a failure); skipped: the rounded problem itself is invalid.)"
     )?;
+    for s in &report.solvers {
+        for (p, t) in &s.tallies {
+            let by = not_representable_by_family(t);
+            if !by.is_empty() {
+                let list: Vec<String> = by.iter().map(|(f, n)| format!("{f} {n}")).collect();
+                writeln!(out, "not representable, {} {p}, by family: {}", s.name, list.join(", "))?;
+            }
+        }
+    }
     let broken: Vec<String> = report
         .solvers
         .iter()

@@ -35,6 +35,11 @@ pub enum Family {
 }
 
 impl Family {
+    /// The family's index in [`FAMILIES`] (the order of the declaration).
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
     /// The family's name in reports.
     pub fn name(self) -> &'static str {
         match self {
@@ -259,6 +264,7 @@ mod tests {
         assert_ne!(case(7, 1).left, case(7, 2).left);
         assert_ne!(case(7, 1).left, case(8, 1).left);
         assert_eq!(FAMILIES.iter().map(|f| f.1).sum::<u32>(), 1000);
+        assert!(FAMILIES.iter().enumerate().all(|(i, f)| f.0.index() == i));
     }
 
     #[test]

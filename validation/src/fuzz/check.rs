@@ -67,6 +67,7 @@ pub(crate) struct Found {
 pub(crate) struct Observed {
     pub solved: bool,
     pub unrepresentable: bool,
+    pub not_representable: bool,
     pub overflow: bool,
     pub non_finite: bool,
     pub ill_conditioned: bool,
@@ -130,36 +131,67 @@ fn probe<S: RiemannSolver<f64>>(
     vw: f64,
     conservative: bool,
 ) -> (f64, f64) {
-    const PATTERNS: [[f64; 6]; 2] = [[1.0, 1.0, 1.0, -1.0, -1.0, -1.0], [1.0, -1.0, -1.0, 1.0, -1.0, 1.0]];
+    let (dp, du) = probe_at(solver, gas, l, r, base, vw, conservative, ETA, &PATTERNS[..2]);
+    (dp / ETA, du / ETA)
+}
+
+/// The sign patterns of the probes (ρ, u, c on the left, then on the right): [`probe`]
+/// uses the first two, [`probe_at`] for the f32-vs-f64 law all four (both signs of each, so
+/// that a threshold close to the problem on either side is seen).
+const PATTERNS: [[f64; 6]; 4] = [
+    [1.0, 1.0, 1.0, -1.0, -1.0, -1.0],
+    [1.0, -1.0, -1.0, 1.0, -1.0, 1.0],
+    [-1.0, -1.0, -1.0, 1.0, 1.0, 1.0],
+    [-1.0, 1.0, 1.0, -1.0, 1.0, -1.0],
+];
+
+/// The largest changes |Δp*|, |Δu*| of the `f64` answer under the perturbations of [`probe`]
+/// of relative size `eta`, one per sign pattern; +∞ where a perturbed problem has no answer.
+#[allow(clippy::too_many_arguments)]
+fn probe_at<S: RiemannSolver<f64>>(
+    solver: &S,
+    gas: &IdealGas<f64>,
+    l: &Primitive<f64>,
+    r: &Primitive<f64>,
+    base: &StarState<f64>,
+    vw: f64,
+    conservative: bool,
+    eta: f64,
+    patterns: &[[f64; 6]],
+) -> (f64, f64) {
     let g = gas.gamma();
     let perturb = |s: &Primitive<f64>, sg: &[f64]| {
         let c = laws::sound_speed(g, s);
-        let rho = s.rho * (1.0 + ETA * sg[0]);
-        let u = s.u + ETA * sg[1] * vw;
+        let rho = s.rho * (1.0 + eta * sg[0]);
+        let u = s.u + eta * sg[1] * vw;
         let p = if c > 0.0 {
-            let c = (c + ETA * sg[2] * vw).abs();
-            let energy = if conservative { ETA * sg[2] * (g - 1.0) * 0.5 * s.rho * vw * vw } else { 0.0 };
+            let c = (c + eta * sg[2] * vw).abs();
+            let energy = if conservative { eta * sg[2] * (g - 1.0) * 0.5 * s.rho * vw * vw } else { 0.0 };
             (rho * c * c / g + energy).max(0.0)
         } else {
             0.0
         };
         (rho, u, p)
     };
-    let (mut sp, mut su) = (0.0_f64, 0.0_f64);
-    for pat in PATTERNS {
+    let (mut dp, mut du) = (0.0_f64, 0.0_f64);
+    for pat in patterns {
         let (a, b) = (perturb(l, &pat[..3]), perturb(r, &pat[3..]));
         let states = (State::new(gas, Side::Left, a.0, a.1, a.2), State::new(gas, Side::Right, b.0, b.1, b.2));
         let (Ok(x), Ok(y)) = states else { return (f64::INFINITY, f64::INFINITY) };
         match solver.solve(gas, &x, &y) {
             Ok(s) => {
-                sp = sp.max((s.p - base.p).abs() / ETA);
-                su = su.max((s.u - base.u).abs() / ETA);
+                dp = dp.max((s.p - base.p).abs());
+                du = du.max((s.u - base.u).abs());
             }
             Err(_) => return (f64::INFINITY, f64::INFINITY),
         }
     }
-    (sp, su)
+    (dp, du)
 }
+
+/// The relative size of the f32-vs-f64 law's direct probes, in units of the `f32` ε: the
+/// rounding of a few operations, as a perturbation of the data.
+pub const K_DIRECT: f64 = 4.0;
 
 /// The exact solver's error bound at p*: its residual bound R (velocity units) and
 /// f′(p*), or `None` where the pressure function does not apply (a vacuum state, p* = 0).
@@ -248,6 +280,12 @@ where
     // The answer.
     let s = match sv.solve(&gas, &l, &r) {
         Ok(s) => s,
+        // The solver's documented answer for a problem outside its type's representable
+        // domain: counted, never a failure (a wrong number would be).
+        Err(RiemannError::NotRepresentable(_)) => {
+            obs.not_representable = true;
+            return obs;
+        }
         Err(e) => {
             let allowed = match e {
                 RiemannError::Overflow { side: None } if claims.may_overflow => true,
@@ -502,8 +540,13 @@ where
             _ => (0.0, 0.0),
         };
         let cons = conservative_scale(claims.conservative, &lp, &rp, vel);
-        let tp = tol_p(a, g3, sigma_p, x.p, acc_p, cons) + tol_p(a64, g3, sigma_p, x.p, acc_p64, cons);
-        let tu = tol_u(a, g3, sigma_u, x.u, vel, acc_u) + tol_u(a64, g3, sigma_u, x.u, vel, acc_u64);
+        // The f64 answers to the problem perturbed at f32's own rounding scale, in both
+        // directions: the linear extrapolation from η of the other terms misses sensitivities
+        // that are not linear at that scale (p* ∝ (c_L + c_R − G7 Δu)^{G3} next to a vacuum,
+        // a threshold between η and ε away: vacuum generation, ANRS's and HLLC's switches).
+        let (dp, du) = probe_at(&inst.t64, &gas64, &lp, &rp, &x, vel, claims.conservative, K_DIRECT * a.eps, &PATTERNS);
+        let tp = tol_p(a, g3, sigma_p, x.p, acc_p, cons) + tol_p(a64, g3, sigma_p, x.p, acc_p64, cons) + 2.0 * dp;
+        let tu = tol_u(a, g3, sigma_u, x.u, vel, acc_u) + tol_u(a64, g3, sigma_u, x.u, vel, acc_u64) + 2.0 * du;
         if !(tp <= ILL_CONDITIONED * x.p.abs()) && x.p != 0.0 {
             obs.ill_conditioned = true;
         }
@@ -529,6 +572,10 @@ pub(crate) fn record(tally: &mut Tally, case: &Case, precision: &'static str, ob
         return;
     }
     tally.cases += 1;
+    if obs.not_representable {
+        tally.not_representable += 1;
+        tally.not_representable_by_family[case.family.index()] += 1;
+    }
     tally.overflow += u64::from(obs.overflow);
     tally.non_finite += u64::from(obs.non_finite);
     tally.ill_conditioned += u64::from(obs.ill_conditioned);

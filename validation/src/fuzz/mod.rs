@@ -46,7 +46,11 @@
 //!   **and no error for valid input**, except the documented [`RiemannError::Overflow`](gdisph_kernel::riemann::RiemannError::Overflow) of an
 //!   approximate solver whose estimate leaves the float range, and an answer of the exact
 //!   solver that is itself out of the range of `f32` (its `f64` answer shows it). Overflows are
-//!   counted, not failed.
+//!   counted, not failed. So is [`RiemannError::NotRepresentable`](gdisph_kernel::riemann::RiemannError::NotRepresentable): a valid problem
+//!   outside the domain the precision can solve even in the problem's own units
+//!   (`gdisph_kernel::riemann::scale`: densities, pressures or sound speeds spanning more than
+//!   about 2^84 ≈ 2e25 in `f32`), counted per family (`not_representable`), never a failure;
+//!   a wrong number there would be one.
 //! - **Finite** answers, and a finite sampled solution at ξ = 0 and inside each fan.
 //! - **Positivity**: p* ≥ 0, ρ*_K ≥ 0, and ρ*_K > 0 behind a wave into a non-vacuum state
 //!   at p* > 0 (unless the exact isentropic density is below the smallest normal number).
@@ -89,8 +93,14 @@
 //!   ρu²/p, and their wave speeds u ∓ c are rounded relative to |u|, not c).
 //! - **f32 against f64** (`Precisions::Both`): the `f32` answer to the `f32`-rounded problem
 //!   against the `f64` answer to the same problem, within the sum of the two precisions'
-//!   tol_p and tol_u. Where that sum exceeds 1 % of p* the case is ill-conditioned: counted,
-//!   and in effect not flagged.
+//!   tol_p and tol_u, plus twice the largest change of the `f64` answer under four direct
+//!   probes at `f32`'s own rounding scale (the perturbations of the probes below with η =
+//!   K_DIRECT·ε_f32, [`K_DIRECT`] = 4, in both signs of each pattern). The linear extrapolation
+//!   from η = 2^−30 of the probed sensitivity misses what is not linear between η and ε: next to
+//!   a vacuum TRRS's p* ∝ (c_L + c_R − G7 Δu)^{G3} (an `f32` p* of 1e-35 where `f64` finds a
+//!   vacuum), and thresholds that `f32`'s rounding crosses and η does not (vacuum generation,
+//!   ANRS's and HLLC's switches, where an answer jumps by O(p)). Where that sum exceeds 1 % of
+//!   p* the case is ill-conditioned: counted, and in effect not flagged.
 //!
 //! The comparison tolerances need the problem's conditioning, which depends on the solver (a
 //! near-vacuum p* is a small difference of large terms; HLL's p* cancels the kinetic energy;
@@ -132,7 +142,7 @@ mod stats;
 mod tests;
 
 pub use cases::{Case, Family};
-pub use check::{ETA, K_CONVERGENCE, K_PROBE, K_RESIDUAL, K_ROUND};
+pub use check::{ETA, K_CONVERGENCE, K_DIRECT, K_PROBE, K_RESIDUAL, K_ROUND};
 pub use stats::{Failure, Histogram, KEEP_PER_LAW, Problem, Tally};
 
 use check::{Found, Instances, Observed, Pick};

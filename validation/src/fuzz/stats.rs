@@ -2,7 +2,7 @@
 //! error distributions, and the failures kept for the report. Everything merges
 //! commutatively, so the totals do not depend on how the cases were split among threads.
 
-use super::cases::Family;
+use super::cases::{FAMILIES, Family};
 use gdisph_kernel::riemann::laws::{Law, Violation};
 use std::fmt::Write as _;
 
@@ -173,6 +173,12 @@ pub struct Tally {
     /// Cases not representable in the precision (a value or a sound speed over- or
     /// underflows when rounded): skipped.
     pub unrepresentable: u64,
+    /// Cases (counted in `cases`) that the solver answered with
+    /// `RiemannError::NotRepresentable`: valid in the precision, but outside the domain its
+    /// arithmetic can solve even in the problem's own units. Not a failure.
+    pub not_representable: u64,
+    /// `not_representable` by the case's family ([`Family::index`]).
+    pub not_representable_by_family: [u64; FAMILIES.len()],
     /// Cases whose f32-vs-f64 comparison was too ill-conditioned to say anything at 1 %.
     pub ill_conditioned: u64,
     /// Cases whose Galilean check was skipped because the shifted frame cannot resolve a
@@ -198,6 +204,10 @@ impl Tally {
         self.non_finite += other.non_finite;
         self.overflow += other.overflow;
         self.unrepresentable += other.unrepresentable;
+        self.not_representable += other.not_representable;
+        for (a, b) in self.not_representable_by_family.iter_mut().zip(other.not_representable_by_family) {
+            *a += b;
+        }
         self.ill_conditioned += other.ill_conditioned;
         self.unresolved += other.unresolved;
         for (a, b) in self.by_law.iter_mut().zip(other.by_law) {
