@@ -38,6 +38,9 @@ pub struct IdealGas<T> {
     pub g8: T,
     /// 1/γ
     pub inv_gamma: T,
+    /// G3 = 2γ/(γ − 1) when it is an integer n ≤ 16 to round-off (γ = 7/5 → 7, 5/3 → 5,
+    /// 3/2 → 6, 2 → 4, 3 → 3), else 0: then p^{G3} = p^n takes a few multiplications.
+    integer_g3: u32,
 }
 
 /// γ is not a finite number greater than one.
@@ -72,7 +75,32 @@ impl<T: Real> IdealGas<T> {
             g7: (gamma - one) / two,
             g8: gamma - one,
             inv_gamma: one / gamma,
+            integer_g3: {
+                let g3 = two * gamma / (gamma - one);
+                // The nearest integer by truncation of g3 + ½ (g3 > 2).
+                match (g3 + T::lit(0.5)).to_u32() {
+                    Some(n)
+                        if n <= 16 && (g3 - T::from_count(n as usize)).abs() <= T::lit(16.0) * T::epsilon() * g3 =>
+                    {
+                        n
+                    }
+                    _ => 0,
+                }
+            },
         })
+    }
+
+    /// G3 = 2γ/(γ − 1) as an integer n ≤ 16 when it is one to round-off (γ = 5/3 → 5,
+    /// 7/5 → 7), else `None`: p^{G3} is then p^n, a few multiplications instead of a power.
+    ///
+    /// ```
+    /// use gdisph_kernel::IdealGas;
+    /// assert_eq!(IdealGas::new(5.0_f32 / 3.0).unwrap().integer_g3(), Some(5));
+    /// assert_eq!(IdealGas::new(1.3_f64).unwrap().integer_g3(), None);
+    /// ```
+    #[inline(always)]
+    pub fn integer_g3(&self) -> Option<u32> {
+        if self.integer_g3 > 0 { Some(self.integer_g3) } else { None }
     }
 
     /// γ.

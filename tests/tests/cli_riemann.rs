@@ -314,11 +314,35 @@ fn bench_reports_json_keys_for_the_ensemble_and_for_a_file() {
             assert!(ns > 0.0 && ns < 1e6, "{kind}: {ns} ns");
             let rate = v["solves_per_second"].as_f64().unwrap();
             assert!((rate * ns / 1e9 - 1.0).abs() < 1e-9);
+            // The checksum of the answers: the same for `solve` and `pressure_velocity`
+            // (both give the same p*, u*), and 16 hex digits.
+            let pv = json(&[
+                "bench",
+                "riemann",
+                "--solver",
+                kind.name(),
+                "--cases",
+                "2000",
+                "--seed",
+                "3",
+                "--precision",
+                precision,
+                "--min-time",
+                "0.01",
+                "--json",
+                "--pressure-velocity",
+            ]);
+            assert_eq!(v["timed"], "solve");
+            assert_eq!(pv["timed"], "pressure_velocity");
+            assert_eq!(v["checksum"].as_str().map(str::len), Some(16), "{v}");
+            assert_eq!(pv["checksum"], v["checksum"], "{kind} {precision}");
+            assert_eq!(pv["sum_p_star"], v["sum_p_star"], "{kind} {precision}");
         }
     }
     let text =
         run_ok(&["bench", "riemann", "--solver", "exact", "--cases", "100", "--seed", "1", "--min-time", "0.01"]);
     assert!(text.contains("ns per solve") && text.contains("solves per second"), "{text}");
+    assert!(text.contains("checksum"), "{text}");
 
     let dir = std::env::temp_dir().join(format!("gdisph-cli-bench-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();

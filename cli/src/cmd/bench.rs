@@ -4,6 +4,9 @@
 //! (`gdisph_kernel::riemann::ensemble`: log-uniform ρ and p over 1e-3…1e3 on each side,
 //! velocities up to twice the sound speed, shocks and rarefactions, no vacuum) or over the
 //! problems of a CSV file, so that other implementations can be timed on the same problems.
+//! It times `solve` (the whole star state) or, with `--pressure-velocity`, (p*, u*) alone,
+//! and prints Σp*, Σu* and a checksum (FNV-1a of the bits of every p*, u*) of the answers,
+//! so that two runs, or two builds, can be seen to give the same answers.
 //! `gdisph bench run` times the reference driver (see [`super::bench_run`]).
 
 use crate::cmd::riemann::{gas, state};
@@ -65,6 +68,10 @@ pub struct BenchRiemannArgs {
     /// Print one JSON object instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// Time `pressure_velocity` (p* and u* alone, what an SPH pair loop needs) instead of
+    /// `solve` (the whole star state: star densities and wave speeds too).
+    #[arg(long)]
+    pub pressure_velocity: bool,
 }
 
 /// The CSV header of `--input`.
@@ -125,6 +132,14 @@ struct Report {
     mean_iterations: f64,
     ns_per_solve: f64,
     solves_per_second: f64,
+    /// `solve` or `pressure_velocity`.
+    timed: &'static str,
+    /// Σ p* and Σ u* over the problems, in `f64`.
+    sum_p_star: f64,
+    sum_u_star: f64,
+    /// FNV-1a of the bits of every (p*, u*) widened to `f64`, in problem order: equal
+    /// checksums, bit for bit the same answers.
+    checksum: String,
 }
 
 /// Times the concrete solver over `cases` (monomorphised through the visitor).
@@ -132,6 +147,7 @@ struct Timing<'a, T> {
     gas: &'a IdealGas<T>,
     cases: &'a [(State<T>, State<T>)],
     min_time: Duration,
+    pressure_velocity: bool,
 }
 
 struct Timed {
@@ -139,17 +155,42 @@ struct Timed {
     passes: u64,
     failures: usize,
     iterations: u64,
+    sum_p: f64,
+    sum_u: f64,
+    hash: u64,
+}
+
+/// FNV-1a, 64 bits, over the bytes of `x`.
+fn fnv1a(mut hash: u64, x: u64) -> u64 {
+    for b in x.to_le_bytes() {
+        hash = (hash ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    hash
 }
 
 impl<T: Real> SolverVisitor<T> for Timing<'_, T> {
     type Output = Timed;
 
     fn visit<S: RiemannSolver<T>>(self, solver: S) -> Timed {
-        // Untimed pass: failures and iteration counts, and a warm cache.
+        // Untimed pass: failures, iteration counts and the checksum of the answers, and a
+        // warm cache.
         let (mut failures, mut iterations) = (0, 0u64);
+        let (mut sum_p, mut sum_u, mut hash) = (0.0, 0.0, 0xcbf2_9ce4_8422_2325_u64);
         for (l, r) in self.cases {
-            match solver.solve(self.gas, l, r) {
-                Ok(s) => iterations += u64::from(s.iterations),
+            let answer = if self.pressure_velocity {
+                solver.pressure_velocity(self.gas, l, r)
+            } else {
+                solver.solve(self.gas, l, r).map(|s| {
+                    iterations += u64::from(s.iterations);
+                    (s.p, s.u)
+                })
+            };
+            match answer {
+                Ok((p, u)) => {
+                    let (p, u) = (p.as_f64(), u.as_f64());
+                    (sum_p, sum_u) = (sum_p + p, sum_u + u);
+                    hash = fnv1a(fnv1a(hash, p.to_bits()), u.to_bits());
+                }
                 Err(_) => failures += 1,
             }
         }
@@ -157,15 +198,21 @@ impl<T: Real> SolverVisitor<T> for Timing<'_, T> {
         let start = Instant::now();
         let mut passes = 0;
         loop {
-            for (l, r) in self.cases {
-                let _ = black_box(solver.solve(self.gas, black_box(l), black_box(r)));
+            if self.pressure_velocity {
+                for (l, r) in self.cases {
+                    let _ = black_box(solver.pressure_velocity(self.gas, black_box(l), black_box(r)));
+                }
+            } else {
+                for (l, r) in self.cases {
+                    let _ = black_box(solver.solve(self.gas, black_box(l), black_box(r)));
+                }
             }
             passes += 1;
             if start.elapsed() >= self.min_time {
                 break;
             }
         }
-        Timed { elapsed: start.elapsed(), passes, failures, iterations }
+        Timed { elapsed: start.elapsed(), passes, failures, iterations, sum_p, sum_u, hash }
     }
 }
 
@@ -189,7 +236,7 @@ fn run_in<T: Real>(a: &BenchRiemannArgs, out: &mut dyn Write) -> Result<(), CliE
     };
     let min_time = Duration::try_from_secs_f64(a.min_time)
         .map_err(|_| CliError::input(format!("--min-time {:?} is out of range", a.min_time)))?;
-    let t = a.solver.visit(Timing { gas: &gas, cases: &cases, min_time });
+    let t = a.solver.visit(Timing { gas: &gas, cases: &cases, min_time, pressure_velocity: a.pressure_velocity });
     let solves = t.passes as f64 * cases.len() as f64;
     let ns = t.elapsed.as_secs_f64() * 1e9 / solves;
     let rep = Report {
@@ -203,6 +250,10 @@ fn run_in<T: Real>(a: &BenchRiemannArgs, out: &mut dyn Write) -> Result<(), CliE
         mean_iterations: t.iterations as f64 / cases.len() as f64,
         ns_per_solve: ns,
         solves_per_second: 1e9 / ns,
+        timed: if a.pressure_velocity { "pressure_velocity" } else { "solve" },
+        sum_p_star: t.sum_p,
+        sum_u_star: t.sum_u,
+        checksum: format!("{:016x}", t.hash),
     };
     if t.failures > 0 && !a.json {
         // Reported, not fatal: a benchmark of a file may well contain unsolvable problems.
@@ -215,8 +266,11 @@ fn run_in<T: Real>(a: &BenchRiemannArgs, out: &mut dyn Write) -> Result<(), CliE
         writeln!(out, "problems           {} ({})", rep.cases, rep.source)?;
         writeln!(out, "passes             {}", rep.passes)?;
         writeln!(out, "mean iterations    {:.3}", rep.mean_iterations)?;
+        writeln!(out, "timed              {}", rep.timed)?;
         writeln!(out, "ns per solve       {:.2}", rep.ns_per_solve)?;
         writeln!(out, "solves per second  {:.4e}", rep.solves_per_second)?;
+        writeln!(out, "sum p*, sum u*     {:.17e} {:.17e}", rep.sum_p_star, rep.sum_u_star)?;
+        writeln!(out, "checksum           {} (FNV-1a of the bits of every p*, u*)", rep.checksum)?;
     }
     Ok(())
 }

@@ -1,6 +1,6 @@
 //! The exact Riemann solver (Toro 2009, ch. 4).
 
-use super::star::{complete, complete_with, finish, half_gamma_plus_one, pow, special_case};
+use super::star::{complete, complete_with, finish, half_gamma_plus_one, pow, powi_small, special_case};
 use super::{Anrs, RiemannError, RiemannSolver, StarState, State, pvrs, scale, trrs, tsrs};
 use crate::{IdealGas, Real};
 
@@ -191,22 +191,6 @@ impl<T: Real> Space<T> {
             Space::Root { inv_n, .. } => tol * inv_n,
         }
     }
-}
-
-/// x^k by repeated squaring, inlined (k ≤ 14 here: at most four squarings).
-#[inline(always)]
-fn powi_small<T: Real>(x: T, mut k: u32) -> T {
-    let (mut base, mut acc) = (x, T::one());
-    while k > 0 {
-        if k & 1 == 1 {
-            acc *= base;
-        }
-        k >>= 1;
-        if k > 0 {
-            base *= base;
-        }
-    }
-    acc
 }
 
 /// p(x), dp/dx and d²p/dx².

@@ -54,13 +54,20 @@ pub(crate) fn wave_speeds<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>
             // q_K: below p_min both q_K are 1 whatever the estimate.
             let (p_pv, _) = pvrs::estimate(l, r);
             let (p_min, p_max) = (l.p().min(r.p()), l.p().max(r.p()));
-            let p = if p_pv < p_min || (p_max < T::lit(Anrs::Q_USER) * p_min && p_pv <= p_max) {
-                p_pv.max(T::zero())
-            } else {
-                tsrs::estimate(gas, l, r, tsrs::linearisation_pressure(p_pv, l, r)).0
-            };
-            let cq = |s: &State<T>| if p > s.p() { ((p + gas.g6 * s.p()) / (gas.g5 * s.rho())).sqrt() } else { s.c() };
-            let (sl, sr) = (l.u() - cq(l), r.u() + cq(r));
+            // Both estimates are computed and one is selected: which one applies is not
+            // predictable from problem to problem, and a mispredicted branch costs more than
+            // the two square roots and the division of TSRS.
+            let weak = p_pv < p_min || (p_max < T::lit(Anrs::Q_USER) * p_min && p_pv <= p_max);
+            let p_ts = tsrs::estimate(gas, l, r, tsrs::linearisation_pressure(p_pv, l, r)).0;
+            let p = if weak { p_pv.max(T::zero()) } else { p_ts };
+            // c_K q_K = √((p̂ + G6 p_K)/(G5 ρ_K)) for p̂ > p_K, with 1/(G5 ρ_K) formed from the
+            // data alone, off the path from p̂ to the speeds (a multiplication there, not a
+            // division); for p̂ ≤ p_K the same expression at p̂ = p_K is
+            // √((1 + G6) p_K/(G5 ρ_K)) = √(γ p_K/ρ_K) = c_K, so no branch is needed.
+            let inv = |s: &State<T>| (gas.g5 * s.rho()).recip();
+            let (inv_l, inv_r) = (inv(l), inv(r));
+            let cq = |s: &State<T>, inv: T| ((p.max(s.p()) + gas.g6 * s.p()) * inv).sqrt();
+            let (sl, sr) = (l.u() - cq(l, inv_l), r.u() + cq(r, inv_r));
             if sl < sr { (sl, sr) } else { davis() }
         }
     }

@@ -21,6 +21,22 @@ pub(crate) fn pow<T: Real>(x: T, e: T) -> T {
     x.powf(e)
 }
 
+/// x^k by repeated squaring, inlined (k ≤ 16 here: at most four squarings).
+#[inline(always)]
+pub(crate) fn powi_small<T: Real>(x: T, mut k: u32) -> T {
+    let (mut base, mut acc) = (x, T::one());
+    while k > 0 {
+        if k & 1 == 1 {
+            acc *= base;
+        }
+        k >>= 1;
+        if k > 0 {
+            base *= base;
+        }
+    }
+    acc
+}
+
 /// −1 for the left side, +1 for the right: the direction a wave of that side travels into its
 /// outer state.
 #[inline(always)]

@@ -1,6 +1,6 @@
 //! The two-rarefaction Riemann solver (TRRS).
 
-use super::star::{from_estimate, pow, special_case};
+use super::star::{complete_with, pow, special_case};
 use super::{RiemannError, RiemannSolver, StarState, State, scale};
 use crate::{IdealGas, Real};
 
@@ -49,18 +49,42 @@ pub(crate) fn weight<T: Real>(gas: &IdealGas<T>, s: &State<T>) -> T {
 /// (guaranteed after [`special_case`]).
 #[inline(always)]
 pub(crate) fn estimate<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>) -> (T, T) {
+    let e = two_rarefactions(gas, l, r);
+    (e.p, e.u)
+}
+
+/// The two-rarefaction solution with what completes it: p*, u*, and y_K = (p*/p_K)^{G1}
+/// (`None` for a cold state or p* = 0).
+pub(crate) struct TwoRarefactions<T> {
+    pub p: T,
+    pub u: T,
+    pub y_l: Option<T>,
+    pub y_r: Option<T>,
+}
+
+/// Toro 2009 eq. 9.36 with y_K = p*^{G1}/p_K^{G1} = base·w_K/c_K, which costs no further power
+/// (the isentropic star densities ρ_K y_K^{2/(γ−1)} then need none either). p* = base^{G3} is
+/// base^n by multiplications when G3 is an integer n ([`IdealGas::integer_g3`]: γ = 5/3, 7/5,
+/// …), so that TRRS evaluates two powers (p_K^{G1}), not five.
+#[inline(always)]
+pub(crate) fn two_rarefactions<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>) -> TwoRarefactions<T> {
     let du = r.u() - l.u();
     let num = (l.c() + r.c()) - gas.g7 * du;
     if num <= T::zero() {
-        return (T::zero(), T::lit(0.5) * (l.u() + r.u()));
+        return TwoRarefactions { p: T::zero(), u: T::lit(0.5) * (l.u() + r.u()), y_l: None, y_r: None };
     }
     let (w_l, w_r) = (weight(gas, l), weight(gas, r));
     let base = num / (w_l + w_r); // = p*^{G1}
-    let p = pow(base, gas.g3); // 1/G1 = G3
-    let f_l = gas.g4 * (w_l * base - l.c());
-    let f_r = gas.g4 * (w_r * base - r.c());
+    let p = match gas.integer_g3() {
+        Some(n) => super::star::powi_small(base, n),
+        None => pow(base, gas.g3), // 1/G1 = G3
+    };
+    let (c_l, c_r) = (w_l * base, w_r * base); // c*_K = c_K y_K
+    let f_l = gas.g4 * (c_l - l.c());
+    let f_r = gas.g4 * (c_r - r.c());
     let u = T::lit(0.5) * (l.u() + r.u()) + T::lit(0.5) * (f_r - f_l);
-    (p, u)
+    let y = |c_star: T, s: &State<T>| if s.p() > T::zero() && p > T::zero() { Some(c_star / s.c()) } else { None };
+    TwoRarefactions { p, u, y_l: y(c_l, l), y_r: y(c_r, r) }
 }
 
 impl<T: Real> RiemannSolver<T> for Trrs {
@@ -72,8 +96,11 @@ impl<T: Real> RiemannSolver<T> for Trrs {
             if let Some(s) = special_case(gas, left, right) {
                 return super::star::finish(s);
             }
-            let (p, u) = estimate(gas, left, right);
-            from_estimate(gas, left, right, p, u)
+            let e = two_rarefactions(gas, left, right);
+            if !(e.p.is_finite() && e.u.is_finite()) {
+                return Err(RiemannError::Overflow { side: None });
+            }
+            super::star::finish(complete_with(gas, left, right, e.p, e.u, 0, e.y_l, e.y_r))
         })
     }
 
