@@ -38,8 +38,9 @@ pub struct IdealGas<T> {
     pub g8: T,
     /// 1/γ
     pub inv_gamma: T,
-    /// G3 = 2γ/(γ − 1) when it is an integer n ≤ 16 to round-off (γ = 7/5 → 7, 5/3 → 5,
-    /// 3/2 → 6, 2 → 4, 3 → 3), else 0: then p^{G3} = p^n takes a few multiplications.
+    /// G3 = 2γ/(γ − 1) when it is an integer n ≤ 16 to within 2ε·G3, the rounding of its
+    /// formula (γ = 7/5 → 7, 5/3 → 5, 3/2 → 6, 2 → 4, 3 → 3), else 0: then p^{G3} = p^n takes
+    /// a few multiplications.
     integer_g3: u32,
 }
 
@@ -79,9 +80,10 @@ impl<T: Real> IdealGas<T> {
                 let g3 = two * gamma / (gamma - one);
                 // The nearest integer by truncation of g3 + ½ (g3 > 2).
                 match (g3 + T::lit(0.5)).to_u32() {
-                    Some(n)
-                        if n <= 16 && (g3 - T::from_count(n as usize)).abs() <= T::lit(16.0) * T::epsilon() * g3 =>
-                    {
+                    // Within the rounding of g3's own formula (1.5 ε·g3 at most for the usual
+                    // γ): using n for g3 then errs no more than g3 itself, while a γ merely near
+                    // such a value (2.99999: G3 = 3.000005) keeps its power.
+                    Some(n) if n <= 16 && (g3 - T::from_count(n as usize)).abs() <= T::lit(2.0) * T::epsilon() * g3 => {
                         n
                     }
                     _ => 0,

@@ -193,3 +193,20 @@ proptest! {
         scaled_equals_unscaled::<f32>(g, l, r)?;
     }
 }
+
+/// TRRS takes p* = (p*^{G1})^n by multiplications only where G3 is the integer n to the
+/// rounding of its formula: γ = 2.99999 (G3 = 3.000005, 42ε from 3 in `f32`) keeps the power, so
+/// identical states still give their p* to round-off (it gave 999.989 for p = 1000, the
+/// consistency bound 16ε(1 + G3)·p being 7.6e-3).
+#[test]
+fn trrs_uses_integer_powers_only_for_integer_g3() {
+    assert_eq!(IdealGas::new(5.0_f32 / 3.0).unwrap().integer_g3(), Some(5));
+    assert_eq!(IdealGas::new(1.4_f32).unwrap().integer_g3(), Some(7));
+    assert_eq!(IdealGas::new(2.99999_f32).unwrap().integer_g3(), None);
+    let gas = super::gas::<f32>(2.99999);
+    let s = st(&gas, Side::Left, 1.0, 0.0, 1000.0);
+    let t = st(&gas, Side::Right, 1.0, 0.0, 1000.0);
+    let star = Trrs.solve(&gas, &s, &t).unwrap();
+    let g3 = 2.0 * 2.99999 / 1.99999;
+    assert_close("p*", star.p as f64, 1000.0, 16.0 * f32::EPSILON as f64 * (1.0 + g3), 1000.0);
+}
