@@ -21,20 +21,29 @@ use std::time::Duration;
 macro_rules! exact_counts {
     ($($field:ident),* $(,)?) => {
         fn counts_json(t: &Tally) -> Map<String, Value> {
-            let Tally { $($field,)* by_law: _, err_p: _, err_u: _, kept: _ } = t;
+            let Tally { $($field,)* not_representable_by_family, by_law: _, err_p: _, err_u: _, kept: _ } = t;
             let mut m = Map::new();
             $(m.insert(stringify!($field).to_owned(), json!($field));)*
+            m.insert("not_representable_by_family".to_owned(), json!(not_representable_by_family));
             m
         }
 
         fn counts_from(t: &mut Tally, m: &Value, at: &str) -> Result<(), String> {
             $(t.$field = uint(&m[stringify!($field)], &format!("{at}.{}", stringify!($field)))?;)*
+            let at = format!("{at}.not_representable_by_family");
+            let by_family = array(&m["not_representable_by_family"], &at)?;
+            if by_family.len() != t.not_representable_by_family.len() {
+                return Err(format!("{at}: {} families, expected {}", by_family.len(), t.not_representable_by_family.len()));
+            }
+            for (k, v) in by_family.iter().enumerate() {
+                t.not_representable_by_family[k] = uint(v, &format!("{at}[{k}]"))?;
+            }
             Ok(())
         }
     };
 }
 
-exact_counts!(cases, failures, non_finite, overflow, unrepresentable, ill_conditioned, unresolved);
+exact_counts!(cases, failures, non_finite, overflow, unrepresentable, not_representable, ill_conditioned, unresolved);
 
 /// `x` for the state: a number, or a string for the non-finite values.
 fn float(x: f64) -> Value {

@@ -2,7 +2,7 @@
 
 use super::flux::Conserved;
 use super::star::{finish, from_estimate, special_case};
-use super::{Anrs, Flux, RiemannError, RiemannSolver, StarState, State, pvrs, sample, tsrs};
+use super::{Anrs, Flux, RiemannError, RiemannSolver, StarState, State, pvrs, sample, scale, tsrs};
 use crate::{IdealGas, Real};
 
 /// How an HLL-type solver estimates the fastest left- and right-going signal speeds S_L, S_R.
@@ -54,13 +54,20 @@ pub(crate) fn wave_speeds<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>
             // q_K: below p_min both q_K are 1 whatever the estimate.
             let (p_pv, _) = pvrs::estimate(l, r);
             let (p_min, p_max) = (l.p().min(r.p()), l.p().max(r.p()));
-            let p = if p_pv < p_min || (p_max < T::lit(Anrs::Q_USER) * p_min && p_pv <= p_max) {
-                p_pv.max(T::zero())
-            } else {
-                tsrs::estimate(gas, l, r, tsrs::linearisation_pressure(p_pv, l, r)).0
-            };
-            let cq = |s: &State<T>| if p > s.p() { ((p + gas.g6 * s.p()) / (gas.g5 * s.rho())).sqrt() } else { s.c() };
-            let (sl, sr) = (l.u() - cq(l), r.u() + cq(r));
+            // Both estimates are computed and one is selected: which one applies is not
+            // predictable from problem to problem, and a mispredicted branch costs more than
+            // the two square roots and the division of TSRS.
+            let weak = p_pv < p_min || (p_max < T::lit(Anrs::Q_USER) * p_min && p_pv <= p_max);
+            let p_ts = tsrs::estimate(gas, l, r, tsrs::linearisation_pressure(p_pv, l, r)).0;
+            let p = if weak { p_pv.max(T::zero()) } else { p_ts };
+            // c_K q_K = √((p̂ + G6 p_K)/(G5 ρ_K)) for p̂ > p_K, with 1/(G5 ρ_K) formed from the
+            // data alone, off the path from p̂ to the speeds (a multiplication there, not a
+            // division); for p̂ ≤ p_K the same expression at p̂ = p_K is
+            // √((1 + G6) p_K/(G5 ρ_K)) = √(γ p_K/ρ_K) = c_K, so no branch is needed.
+            let inv = |s: &State<T>| (gas.g5 * s.rho()).recip();
+            let (inv_l, inv_r) = (inv(l), inv(r));
+            let cq = |s: &State<T>, inv: T| ((p.max(s.p()) + gas.g6 * s.p()) * inv).sqrt();
+            let (sl, sr) = (l.u() - cq(l, inv_l), r.u() + cq(r, inv_r));
             if sl < sr { (sl, sr) } else { davis() }
         }
     }
@@ -81,6 +88,12 @@ pub(crate) fn wave_speeds<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>
 /// consistent (F(U, U) = F(U)) and, with Einfeldt's speeds, positivity preserving. HLL
 /// smears contacts: u* and p* are averages over the whole fan, so p* ≠ p_L = p_R across an
 /// isolated contact in general.
+///
+/// Representable domain: that of [`super::scale`] (densities, pressures and sound speeds each
+/// spanning less than 2^84 ≈ 2e25 in `f32`, 1e204 in `f64`, Mach numbers below 2^63), solved
+/// in the problem's own units; beyond it [`RiemannError::NotRepresentable`]; an energy flux ρu³ that overflows in those units is
+/// `NotRepresentable` too, an answer that overflows in the caller's units
+/// [`RiemannError::Overflow`].
 ///
 /// ```
 /// use gdisph_kernel::IdealGas;
@@ -118,10 +131,22 @@ impl<T: Real> RiemannSolver<T> for Hll {
 
     #[inline]
     fn solve(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<StarState<T>, RiemannError> {
-        if let Some(s) = special_case(gas, left, right) {
+        scale::solve(gas, left, right, |l, r| self.star(gas, l, r))
+    }
+
+    #[inline]
+    fn flux(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<Flux<T>, RiemannError> {
+        scale::flux(gas, left, right, |l, r| self.intercell_flux(gas, l, r))
+    }
+}
+
+impl Hll {
+    /// The star state in the units of `scale::solve`.
+    #[inline(always)]
+    fn star<T: Real>(&self, gas: &IdealGas<T>, l: &State<T>, r: &State<T>) -> Result<StarState<T>, RiemannError> {
+        if let Some(s) = special_case(gas, l, r) {
             return finish(s);
         }
-        let (l, r) = (left, right);
         let (sl, sr) = wave_speeds(gas, l, r, self.speeds);
         // U_hll (Toro 2009 §10.3) arranged with m_K = ρ_K (S_K − u_K) so that the mirrored
         // problem is computed with exactly mirrored arithmetic.
@@ -136,8 +161,14 @@ impl<T: Real> RiemannSolver<T> for Hll {
         from_estimate(gas, l, r, p, u)
     }
 
-    #[inline]
-    fn flux(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<Flux<T>, RiemannError> {
+    /// The HLL flux in the units of `scale::flux`.
+    #[inline(always)]
+    fn intercell_flux<T: Real>(
+        &self,
+        gas: &IdealGas<T>,
+        left: &State<T>,
+        right: &State<T>,
+    ) -> Result<Flux<T>, RiemannError> {
         if let Some(s) = special_case(gas, left, right) {
             return Flux::euler(gas, &sample(gas, left, right, &finish(s)?, T::zero())).checked();
         }

@@ -1,7 +1,7 @@
 //! The two-rarefaction Riemann solver (TRRS).
 
-use super::star::{from_estimate, pow, special_case};
-use super::{RiemannError, RiemannSolver, StarState, State};
+use super::star::{complete_with, pow, special_case};
+use super::{RiemannError, RiemannSolver, StarState, State, scale};
 use crate::{IdealGas, Real};
 
 /// The two-rarefaction Riemann solver (Toro 2009 §9.4.1, eq. 9.36): both waves are assumed
@@ -18,6 +18,12 @@ use crate::{IdealGas, Real};
 /// rarefactions; the vacuum condition is the exact one. When there is a shock, p* is too high
 /// (the rarefaction branch lies below the shock branch of the pressure function above p_K),
 /// grossly so for strong shocks; [`RiemannError::Overflow`] if that estimate overflows.
+///
+/// Representable domain: that of [`super::scale`] (densities, pressures and sound speeds each
+/// spanning less than 2^84 ≈ 2e25 in `f32`, 1e204 in `f64`, Mach numbers below 2^63), solved
+/// in the problem's own units; beyond it [`RiemannError::NotRepresentable`]; a two-rarefaction estimate that
+/// overflows, (·)^{G3} of a strong collision, is [`RiemannError::NotRepresentable`] in the
+/// problem's units.
 ///
 /// ```
 /// use gdisph_kernel::IdealGas;
@@ -43,18 +49,42 @@ pub(crate) fn weight<T: Real>(gas: &IdealGas<T>, s: &State<T>) -> T {
 /// (guaranteed after [`special_case`]).
 #[inline(always)]
 pub(crate) fn estimate<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>) -> (T, T) {
+    let e = two_rarefactions(gas, l, r);
+    (e.p, e.u)
+}
+
+/// The two-rarefaction solution with what completes it: p*, u*, and y_K = (p*/p_K)^{G1}
+/// (`None` for a cold state or p* = 0).
+pub(crate) struct TwoRarefactions<T> {
+    pub p: T,
+    pub u: T,
+    pub y_l: Option<T>,
+    pub y_r: Option<T>,
+}
+
+/// Toro 2009 eq. 9.36 with y_K = p*^{G1}/p_K^{G1} = base·w_K/c_K, which costs no further power
+/// (the isentropic star densities ρ_K y_K^{2/(γ−1)} then need none either). p* = base^{G3} is
+/// base^n by multiplications when G3 is an integer n ([`IdealGas::integer_g3`]: γ = 5/3, 7/5,
+/// …), so that TRRS evaluates two powers (p_K^{G1}), not five.
+#[inline(always)]
+pub(crate) fn two_rarefactions<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>) -> TwoRarefactions<T> {
     let du = r.u() - l.u();
     let num = (l.c() + r.c()) - gas.g7 * du;
     if num <= T::zero() {
-        return (T::zero(), T::lit(0.5) * (l.u() + r.u()));
+        return TwoRarefactions { p: T::zero(), u: T::lit(0.5) * (l.u() + r.u()), y_l: None, y_r: None };
     }
     let (w_l, w_r) = (weight(gas, l), weight(gas, r));
     let base = num / (w_l + w_r); // = p*^{G1}
-    let p = pow(base, gas.g3); // 1/G1 = G3
-    let f_l = gas.g4 * (w_l * base - l.c());
-    let f_r = gas.g4 * (w_r * base - r.c());
+    let p = match gas.integer_g3() {
+        Some(n) => super::star::powi_small(base, n),
+        None => pow(base, gas.g3), // 1/G1 = G3
+    };
+    let (c_l, c_r) = (w_l * base, w_r * base); // c*_K = c_K y_K
+    let f_l = gas.g4 * (c_l - l.c());
+    let f_r = gas.g4 * (c_r - r.c());
     let u = T::lit(0.5) * (l.u() + r.u()) + T::lit(0.5) * (f_r - f_l);
-    (p, u)
+    let y = |c_star: T, s: &State<T>| if s.p() > T::zero() && p > T::zero() { Some(c_star / s.c()) } else { None };
+    TwoRarefactions { p, u, y_l: y(c_l, l), y_r: y(c_r, r) }
 }
 
 impl<T: Real> RiemannSolver<T> for Trrs {
@@ -62,19 +92,26 @@ impl<T: Real> RiemannSolver<T> for Trrs {
 
     #[inline]
     fn solve(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<StarState<T>, RiemannError> {
-        if let Some(s) = special_case(gas, left, right) {
-            return super::star::finish(s);
-        }
-        let (p, u) = estimate(gas, left, right);
-        from_estimate(gas, left, right, p, u)
+        scale::solve(gas, left, right, |left, right| {
+            if let Some(s) = special_case(gas, left, right) {
+                return super::star::finish(s);
+            }
+            let e = two_rarefactions(gas, left, right);
+            if !(e.p.is_finite() && e.u.is_finite()) {
+                return Err(RiemannError::Overflow { side: None });
+            }
+            super::star::finish(complete_with(gas, left, right, e.p, e.u, 0, e.y_l, e.y_r))
+        })
     }
 
     #[inline]
     fn pressure_velocity(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<(T, T), RiemannError> {
-        if let Some(s) = special_case(gas, left, right) {
-            return super::star::finish(s).map(|s| (s.p, s.u));
-        }
-        let (p, u) = estimate(gas, left, right);
-        super::star::pressure_velocity_from_estimate(p, u)
+        scale::pressure_velocity(gas, left, right, |left, right| {
+            if let Some(s) = special_case(gas, left, right) {
+                return super::star::finish(s).map(|s| (s.p, s.u));
+            }
+            let (p, u) = estimate(gas, left, right);
+            super::star::pressure_velocity_from_estimate(p, u)
+        })
     }
 }
