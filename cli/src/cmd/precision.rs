@@ -239,6 +239,7 @@ fn riemann_report(r: &RiemannRows) -> (String, String, Value) {
         "u* median",
         "u* p99",
         "u* max",
+        "f32 not representable",
         "disagreements",
     ]);
     for r in rows {
@@ -251,6 +252,7 @@ fn riemann_report(r: &RiemannRows) -> (String, String, Value) {
             num(Some(r.u_star.median())),
             num(Some(r.u_star.p99())),
             num(Some(r.u_star.max())),
+            r.not_representable.to_string(),
             r.disagreements.to_string(),
         ]);
     }
@@ -260,7 +262,9 @@ fn riemann_report(r: &RiemannRows) -> (String, String, Value) {
          {seed}{}; `gdisph_validation::fuzz`), drawn in f64 and rounded to f32 ({unrepresentable} do not survive the \
          rounding and are left out); p*: |Δp*|/p* where p* is a normal f32 number, u*: |Δu*|/(|u*| + c_L + c_R); \
          medians and 99th percentiles to 12 % (the upper edge of their log bin), maxima exact; \
-         disagreements: one precision solved and the other did not. f32's ε = {:.3e}.\n",
+         f32 not representable: f32 answered `NotRepresentable` (outside the domain its arithmetic can solve, \
+         even in the problem's own units) where f64 solved; disagreements: one precision solved and the other \
+         did not otherwise. f32's ε = {:.3e}.\n",
         t.render(),
         shard_note(r.shard),
         f32::EPSILON
@@ -269,7 +273,7 @@ fn riemann_report(r: &RiemannRows) -> (String, String, Value) {
         "cases": cases, "seed": seed, "shard": r.shard.to_string(), "unrepresentable": unrepresentable,
         "solvers": rows.iter().map(|r| json!({
             "solver": r.solver.name(), "p_star": stats_json(&r.p_star), "u_star": stats_json(&r.u_star),
-            "disagreements": r.disagreements,
+            "disagreements": r.disagreements, "not_representable": r.not_representable,
         })).collect::<Vec<_>>(),
         "state": precision_state::riemann_json(cases, seed, r.shard, rows),
     });

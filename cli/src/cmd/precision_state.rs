@@ -39,6 +39,7 @@ pub fn riemann_json(cases: u64, seed: u64, shard: Shard, rows: &[SolverPrecision
             "p_star": histogram_json(&r.p_star.histogram),
             "u_star": histogram_json(&r.u_star.histogram),
             "disagreements": r.disagreements,
+            "not_representable": r.not_representable,
             "unrepresentable": r.unrepresentable,
         })).collect::<Vec<_>>(),
     })
@@ -96,6 +97,7 @@ fn riemann_rows(v: &Value) -> Result<Vec<SolverPrecision>, String> {
             p_star: stats(&r["p_star"], &format!("{at}.p_star"))?,
             u_star: stats(&r["u_star"], &format!("{at}.u_star"))?,
             disagreements: uint(&r["disagreements"], &format!("{at}.disagreements"))?,
+            not_representable: uint(&r["not_representable"], &format!("{at}.not_representable"))?,
             unrepresentable: uint(&r["unrepresentable"], &format!("{at}.unrepresentable"))?,
         });
     }

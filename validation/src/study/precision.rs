@@ -9,7 +9,7 @@ use crate::checker::Quantity;
 use crate::fuzz::Histogram;
 use crate::shard::Shard;
 use gdisph_kernel::kernels::{AnyKernel, Kernel, KernelKind};
-use gdisph_kernel::riemann::{AnySolver, RiemannSolver, Side, SolverKind, State};
+use gdisph_kernel::riemann::{AnySolver, RiemannError, RiemannSolver, Side, SolverKind, State};
 use gdisph_kernel::{IdealGas, Vector};
 use gdisph_snapshot::Snapshot;
 
@@ -217,8 +217,13 @@ pub struct SolverPrecision {
     /// |u*_32 − u*_64| / (|u*_64| + c_L + c_R): relative to the problem's velocity scale, since
     /// u* may vanish.
     pub u_star: ErrorStats,
-    /// Cases where one precision answered and the other did not, or answered non-finite.
+    /// Cases where one precision answered and the other did not, or answered non-finite,
+    /// except those below.
     pub disagreements: u64,
+    /// Cases that f32 answered with `RiemannError::NotRepresentable` (a valid problem outside
+    /// the domain f32's arithmetic can solve even in the problem's own units) and f64 solved:
+    /// the documented limit of the precision, not a disagreement.
+    pub not_representable: u64,
     /// Cases that do not survive the rounding to f32 (a value or sound speed out of its range).
     pub unrepresentable: u64,
 }
@@ -258,7 +263,7 @@ pub fn riemann_precision(cases: u64, seed: u64, shard: Shard) -> Vec<SolverPreci
         .map(|&kind| {
             let s32: AnySolver<f32> = kind.solver();
             let s64: AnySolver<f64> = kind.solver();
-            let (mut p_err, mut u_err, mut disagreements) = (Vec::new(), Vec::new(), 0);
+            let (mut p_err, mut u_err, mut disagreements, mut not_representable) = (Vec::new(), Vec::new(), 0, 0);
             for p in problems.iter().flatten() {
                 let a = s32.solve(&p.gas.0, &p.left.0, &p.right.0);
                 let b = s64.solve(&p.gas.1, &p.left.1, &p.right.1);
@@ -273,6 +278,7 @@ pub fn riemann_precision(cases: u64, seed: u64, shard: Shard) -> Vec<SolverPreci
                         }
                     }
                     (Err(_), Err(_)) => {}
+                    (Err(RiemannError::NotRepresentable(_)), Ok(_)) => not_representable += 1,
                     _ => disagreements += 1,
                 }
             }
@@ -281,6 +287,7 @@ pub fn riemann_precision(cases: u64, seed: u64, shard: Shard) -> Vec<SolverPreci
                 p_star: ErrorStats::of(p_err),
                 u_star: ErrorStats::of(u_err),
                 disagreements,
+                not_representable,
                 unrepresentable,
             }
         })
@@ -294,6 +301,7 @@ pub fn merge_riemann(into: &mut [SolverPrecision], from: &[SolverPrecision]) {
         a.p_star.merge(&b.p_star);
         a.u_star.merge(&b.u_star);
         a.disagreements += b.disagreements;
+        a.not_representable += b.not_representable;
         a.unrepresentable += b.unrepresentable;
     }
 }
