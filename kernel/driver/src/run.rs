@@ -352,19 +352,15 @@ where
     };
     let (p, d) = (&state.particles, &state.derived);
     let domain = sim.domain();
-    let mut box_size = [1.0; 3];
+    // Unused directions: a unit box from 0.
+    let box_size = core::array::from_fn(|k| if k < D { domain.size[k].as_f64() } else { 1.0 });
     let mut snap = Snapshot::new(D, state.time, box_size);
     snap.kernel_gamma = Some(kernel.support_factor::<f64>());
     snap.metadata = metadata.clone();
-    for k in 0..D {
-        box_size[k] = domain.size[k].as_f64();
-        let key = ["box_lo_x", "box_lo_y", "box_lo_z"][k];
-        snap.metadata.insert(key.to_string(), MetaValue::F64(domain.lo[k].as_f64()));
+    for (k, key) in ["box_lo_x", "box_lo_y", "box_lo_z"].into_iter().enumerate() {
+        let lo = if k < D { domain.lo[k].as_f64() } else { 0.0 };
+        snap.metadata.insert(key.to_string(), MetaValue::F64(lo));
     }
-    for k in D..3 {
-        snap.metadata.insert(["box_lo_x", "box_lo_y", "box_lo_z"][k].to_string(), MetaValue::F64(0.0));
-    }
-    snap.box_size = box_size;
     snap.positions = order.iter().map(|&i| pad(p[i].position)).collect();
     snap.velocities = order.iter().map(|&i| pad(p[i].velocity)).collect();
     snap.masses = order.iter().map(|&i| p[i].mass.as_f64()).collect();
