@@ -98,9 +98,13 @@ pub trait Kernel<T: Real, const D: usize>: Copy + Default + Send + Sync + fmt::D
     /// W(r, h) and ∂W/∂r together (what a force loop needs).
     #[inline(always)]
     fn w_dw_dr(&self, r: T, h: T) -> (T, T) {
-        let inv_h_support = (self.support_factor() * h).recip();
+        let support = self.support_factor() * h;
+        let inv_h_support = support.recip();
         let norm = self.sigma() * inv_h_support.powi(D as i32);
-        let (f, df) = self.shape(r * inv_h_support);
+        // r·(1/H) can round to just below 1 at r = H, where f must vanish: the support is
+        // decided on r and H themselves (a select, not a branch).
+        let q = if r >= support { T::one() } else { r * inv_h_support };
+        let (f, df) = self.shape(q);
         (norm * f, norm * inv_h_support * df)
     }
 

@@ -129,6 +129,12 @@ impl<T: Real, const D: usize> KernelVisitor<T, D> for CompactAndMonotone {
             let v = k.evaluate(support * T::lit(factor), h);
             assert_eq!(v, KernelValue::default(), "{} D={D} {}: non-zero at q = {factor}", K::NAME, T::NAME);
         }
+        // At r = H exactly r·(1/H) rounds below 1 for some h (this one in f32, a cargo-fuzz
+        // finding): W is still 0 there.
+        for h in [1.057373, 0.3, 3.7].map(T::lit) {
+            let v = k.evaluate(k.support_radius(h), h);
+            assert_eq!(v, KernelValue::default(), "{} D={D} {}: non-zero at r = H, h = {h}", K::NAME, T::NAME);
+        }
         // W is positive inside the support, decreasing, and vanishes continuously at the edge.
         let w0 = k.self_contribution(h);
         let mut previous = w0;

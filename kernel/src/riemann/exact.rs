@@ -350,8 +350,12 @@ impl<T: Real> Exact<T> {
         branches: (&mut Branch<T>, &mut Branch<T>),
         iterations: u32,
     ) -> Result<StarState<T>, RiemannError> {
-        if matches!(space, Space::Pressure) && x_star < T::min_positive_value() {
-            // A subnormal p* has too few digits for u* and the star sound speeds.
+        let stalled = vl.y == Some(T::zero()) || vr.y == Some(T::zero());
+        if matches!(space, Space::Pressure) && (x_star < T::min_positive_value() || stalled) {
+            // A subnormal p* has too few digits for u* and the star sound speeds; and where
+            // p/p_K underflowed to 0 at the last iterate, y_K = (p/p_K)^{G1} = 0 (γ near 1,
+            // Δu ≫ c: the root hundreds of decades below p_K), the iteration in p has stalled
+            // at the bottom of the range, short of the root.
             return below_range(gas, l, r, iterations);
         }
         let d = x_star - x;

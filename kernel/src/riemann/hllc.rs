@@ -67,7 +67,10 @@ fn waves<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>, est: SpeedEstim
     let m_r = r.rho() * (sr - r.u());
     // m_L ≤ 0 < m_R or m_L < 0 ≤ m_R after the special cases, so the denominator is < 0.
     let s_star = ((r.p() - l.p()) + (m_l * l.u() - m_r * r.u())) / (m_l - m_r);
-    Waves { sl, sr, s_star: s_star.max(sl).min(sr), m_l, m_r }
+    // 0/0 where both speeds round to the flow speeds (c_K below the velocities' ulp): the
+    // midpoint, which mirrors exactly; `max`/`min` would return S_L here and −S_R in the mirror.
+    let s_star = if s_star.is_nan() { T::lit(0.5) * (sl + sr) } else { s_star.max(sl).min(sr) };
+    Waves { sl, sr, s_star, m_l, m_r }
 }
 
 impl<T: Real> RiemannSolver<T> for Hllc {

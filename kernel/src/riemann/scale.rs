@@ -69,6 +69,7 @@
 
 use super::{RiemannError, StarState, State, Unrepresentable, WaveSpeeds};
 use crate::{IdealGas, Real};
+use num_traits::Float;
 
 /// K = ⌊(MAX_EXP − 2)/3⌋: the scaled data must lie within [2^−K, 2^K] (42 in `f32`, 340 in
 /// `f64`), so that products of three of them stay within the normal range.
@@ -103,6 +104,39 @@ fn pow2<T: Real>(k: i32) -> T {
 fn exponent<T: Real>(x: T) -> i32 {
     let (m, e, _) = x.integer_decode();
     i32::from(e) + 63 - m.leading_zeros() as i32
+}
+
+/// a·(b/d)^e for a, b, d > 0, without forming b/d or (b/d)^e where they leave `T`'s range
+/// while the product does not (ρ_K (p*/p_K)^{1/γ} for a dense state and a p* hundreds of
+/// binades below p_K): the binary logarithm of the product is summed in `f64` and 2^that
+/// built in exact steps, so a subnormal product keeps the digits it can hold. The relative
+/// error is that of the logarithm, (|log₂ a| + |e|·|log₂ b − log₂ d|) times `f64`'s ε (≈ 2e-13
+/// at worst in `f64`, far below ε in `f32`). Cold: only where a direct product has underflowed.
+#[cold]
+pub(crate) fn mul_pow<T: Real>(a: T, b: T, d: T, e: T) -> T {
+    if !(a > T::zero() && b > T::zero() && d > T::zero()) {
+        return T::zero();
+    }
+    let log2 = |x: T| Float::log2(x.as_f64());
+    let l = log2(a) + e.as_f64() * (log2(b) - log2(d));
+    let max = f64::from(T::MAX_EXP);
+    // Below the smallest subnormal (2^(3 − MAX_EXP − digits) > 2^(−2·MAX_EXP)) or above the
+    // largest number: 0 or ∞, as the direct product would give.
+    if l.is_nan() || l <= -2.0 * max {
+        return T::zero();
+    }
+    if l >= max {
+        return T::infinity();
+    }
+    let n = Float::floor(l);
+    let m = T::lit(Float::exp2(l - n));
+    // 2^n in steps that are each normal numbers of T: exact until the last rounding.
+    let (step, mut k, mut x) = (T::MAX_EXP - 2, n as i32, m);
+    while k < -step {
+        x *= pow2::<T>(-step);
+        k += step;
+    }
+    x * pow2::<T>(k)
 }
 
 /// ⌊(a + b)/2⌋.
@@ -271,16 +305,48 @@ where
     F: Fn(&State<T>, &State<T>) -> Result<StarState<T>, RiemannError>,
 {
     let Some(units) = Units::of(l, r) else { return solve(l, r) };
-    let s = in_units(gas, l, r, units, &solve)?;
-    if let Some(lower) = lost_digits(units, s.p)
+    let scaled = in_units(gas, l, r, units, &solve)?;
+    if let Some(lower) = lost_digits(units, scaled.2.p)
         && let Ok(t) = in_units(gas, l, r, lower, &solve)
     {
-        return super::star::finish(lower.star(t));
+        return super::star::finish(back(gas, l, r, lower, t));
     }
-    super::star::finish(units.star(s))
+    super::star::finish(back(gas, l, r, units, scaled))
 }
 
-/// The answer in `units` (not yet multiplied back).
+/// The answer `(l', r', s')` found in `units`, in the caller's units.
+///
+/// Behind a rarefaction ρ*_K = ρ_K (p*/p_K)^{1/γ}: in the scaled units both factors can be
+/// tiny (ρ'_K = ρ_K/ρ₀ for the lighter side of a 10¹⁸⁵ density jump, the ratio for a p*
+/// 10²⁶⁰ below p_K) and their product underflow, where the caller's ρ_K times the same ratio
+/// is a normal number. There ρ*_K is formed again as the caller's ρ_K times the ratio, taken
+/// in the scaled units (where it is scale-free and keeps its digits).
+fn back<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>, units: Units, (sl, sr, s): Scaled<T>) -> StarState<T> {
+    let mut out = units.star(s);
+    let tiny = |rho: T| rho < T::min_positive_value();
+    // ρ_K times the ratio (p*/p_K)^{1/γ} = ρ*'_K/ρ'_K, the ratio taken in the scaled units as
+    // `side_wave` takes it (from a unit density), or, where the ratio itself is below the
+    // range, as ρ_K (p*/p_K)^{1/γ} by logarithms.
+    let again = |caller: T, outer: &State<T>, sign: T| {
+        let unit = State::from_validated(T::one(), outer.u(), outer.p(), outer.c());
+        let ratio = super::star::side_wave(gas, &unit, s.p, s.u, sign, None).0;
+        if tiny(ratio) { mul_pow(caller, s.p, outer.p(), gas.gamma().recip()) } else { caller * ratio }
+    };
+    if out.p > T::zero() {
+        if s.left_wave == super::Wave::Rarefaction && tiny(out.rho_left) {
+            out.rho_left = again(l.rho(), &sl, super::star::left_sign());
+        }
+        if s.right_wave == super::Wave::Rarefaction && tiny(out.rho_right) {
+            out.rho_right = again(r.rho(), &sr, super::star::right_sign());
+        }
+    }
+    out
+}
+
+/// Two states and their star state, in the problem's units.
+type Scaled<T> = (State<T>, State<T>, StarState<T>);
+
+/// The scaled states and their answer in `units` (not yet multiplied back).
 #[inline(always)]
 fn in_units<T, F>(
     gas: &IdealGas<T>,
@@ -288,18 +354,23 @@ fn in_units<T, F>(
     r: &State<T>,
     units: Units,
     solve: &F,
-) -> Result<StarState<T>, RiemannError>
+) -> Result<Scaled<T>, RiemannError>
 where
     T: Real,
     F: Fn(&State<T>, &State<T>) -> Result<StarState<T>, RiemannError>,
 {
     let (sl, sr) = (units.state(gas, l)?, units.state(gas, r)?);
-    solve(&sl, &sr).map_err(|e| match e {
-        // In the problem's units an overflow is the problem's, not the answer's: the answer
-        // is checked again in the caller's units.
+    let s = solve(&sl, &sr).map_err(the_problems)?;
+    Ok((sl, sr, s))
+}
+
+/// In the problem's units an overflow is the problem's, not the answer's (which is checked
+/// again in the caller's units): [`Unrepresentable::StarRegion`].
+fn the_problems(e: RiemannError) -> RiemannError {
+    match e {
         RiemannError::Overflow { side: None } => RiemannError::NotRepresentable(Unrepresentable::StarRegion),
         e => e,
-    })
+    }
 }
 
 /// [`solve`] for (p*, u*) alone (the `pressure_velocity` fast path of the closed-form
@@ -331,7 +402,7 @@ where
 {
     let Some(units) = Units::of(l, r) else { return solve(l, r) };
     let (sl, sr) = (units.state(gas, l)?, units.state(gas, r)?);
-    let pu = solve(&sl, &sr)?;
+    let pu = solve(&sl, &sr).map_err(the_problems)?;
     let (p, u) = units.pressure_velocity(pu);
     if p.is_finite() && u.is_finite() { Ok((p, u)) } else { Err(RiemannError::Overflow { side: None }) }
 }
@@ -348,5 +419,5 @@ where
     }
     let Some(units) = Units::of(l, r) else { return flux(l, r) };
     let (sl, sr) = (units.state(gas, l)?, units.state(gas, r)?);
-    units.flux(flux(&sl, &sr)?).checked()
+    units.flux(flux(&sl, &sr).map_err(the_problems)?).checked()
 }

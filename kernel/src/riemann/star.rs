@@ -202,7 +202,10 @@ pub(crate) fn side_wave<T: Real>(
                 let yy = y * y;
                 if yy > zero { s.rho() * (x / yy) } else { zero }
             } else {
-                s.rho() * pow(y, gas.g4)
+                let rho = s.rho() * pow(y, gas.g4);
+                // y^{G4} below the range with ρ_K large enough to lift it back (γ → 1, G4 →
+                // ∞): the product by logarithms.
+                if rho < T::min_positive_value() { super::scale::mul_pow(s.rho(), y, T::one(), gas.g4) } else { rho }
             };
             (rho, s.c() * y)
         } else {

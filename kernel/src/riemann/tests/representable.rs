@@ -78,7 +78,10 @@ fn a_fast_collision_is_solved_not_a_false_overflow_in_f32() {
     for (k, solver) in solvers::<f32>() {
         match solver.solve(&gas, &a, &b) {
             Ok(s) => assert_eq!(laws::finite(&s), Ok(()), "{k}"),
-            Err(RiemannError::NotRepresentable(_)) => {}
+            Err(e @ RiemannError::NotRepresentable(_)) => {
+                // (p*, u*) alone says the same as the full solve.
+                assert_eq!(solver.pressure_velocity(&gas, &a, &b).unwrap_err(), e, "{k}");
+            }
             Err(e) => panic!("{k}: {e}"),
         }
     }
@@ -107,6 +110,57 @@ fn a_shock_between_tiny_pressures_is_a_root_in_f32() {
     for (k, solver) in solvers::<f32>() {
         let s = solver.solve(&gas, &a, &b).unwrap();
         assert_eq!(laws::positivity(&gas, &a, &b, &s), Ok(()), "{k}");
+    }
+}
+
+/// Behind a rarefaction ρ*_K = ρ_K (p*/p_K)^{1/γ}. In the problem's units the lighter side of a
+/// large density jump has a tiny ρ'_K, and a p* far below p_K a tiny ratio: their product
+/// underflowed to ρ*_K = 0 where the caller's ρ_K times the ratio is a normal number. The two
+/// cargo-fuzz findings: `f64`, densities 1e185 apart and p* = 4.5e-260 (ρ*_R ≈ 4e-257, to the
+/// rounding of the power, 8ε relative at γ ≈ 1); `f64` again, where p* is 10⁸⁸⁵ below p_K;
+/// `f32`, densities 5e20 apart with a subnormal p* (ρ*_L ≈ 1.5e-37) or a tiny
+/// ratio on the dense side (ρ*_R ≈ 2.8e-30), where every solver must keep ρ*_K > 0.
+#[test]
+fn rarefaction_densities_survive_a_density_jump_beyond_the_unit() {
+    let gas = super::gas::<f64>(1.0000000000000226);
+    let (a, b) = (
+        st(&gas, Side::Left, 1.903598566247456e185, 9.030258772691816e-303, 1.4),
+        st(&gas, Side::Right, 95.98784, 19.5975, 0.10416668698750436),
+    );
+    let s = Exact::default().solve(&gas, &a, &b).unwrap();
+    assert_eq!(laws::positivity(&gas, &a, &b, &s), Ok(()), "{s:?}");
+    let want = b.rho() * (s.p / b.p()).powf(1.0 / gas.gamma());
+    assert_close("rho*_R", s.rho_right, want, 8.0 * f64::EPSILON, want);
+    // All near 1e16 (the caller's units are used as they are), γ − 1 = 2.2e-14, Δu = 8.7e6 ≈
+    // 1e7 c: p* ≈ 2.6e-869 (high-precision root), so p* and ρ*_K are 0 in f64. The iteration
+    // in p used to stall at p = 2.7e-308 with ρ*_R = 0, an answer inconsistent with itself;
+    // the two-rarefaction closed form, exact here, gives p* = 0.
+    let gas = super::gas::<f64>(1.0000000000000222);
+    let (a, b) = (
+        st(&gas, Side::Left, 1.0844263282377216e16, 1.0843961446969346e16, 1.0696049118447238e16),
+        st(&gas, Side::Right, 4.3375845822793736e16, 1.0843961455707782e16, 1.0843388773566408e16),
+    );
+    let s = Exact::default().solve(&gas, &a, &b).unwrap();
+    assert_eq!(laws::positivity(&gas, &a, &b, &s), Ok(()), "{s:?}");
+    assert!(s.p < f64::MIN_POSITIVE && s.rho_right < f64::MIN_POSITIVE, "{s:?}");
+    let gas = super::gas::<f32>(1.002708984375);
+    let near_vacuum = [
+        (
+            (1.4000421538897285, 1.0000000006111804, 3.051757812500001e-05),
+            (7.477082677615861e20, 1.3750004768410387, 0.0),
+        ),
+        (
+            (1.3868583478272853, 1.0000000006111804, 3.051757812500001e-05),
+            (7.477082677615861e20, 1.3906254768410387, 281474976882688.0),
+        ),
+    ];
+    for (l, r) in near_vacuum {
+        let (a, b) = (st(&gas, Side::Left, l.0, l.1, l.2), st(&gas, Side::Right, r.0, r.1, r.2));
+        for (k, solver) in solvers::<f32>() {
+            if let Ok(s) = solver.solve(&gas, &a, &b) {
+                assert_eq!(laws::positivity(&gas, &a, &b, &s), Ok(()), "{k}: {s:?}");
+            }
+        }
     }
 }
 
@@ -209,4 +263,23 @@ fn trrs_uses_integer_powers_only_for_integer_g3() {
     let star = Trrs.solve(&gas, &s, &t).unwrap();
     let g3 = 2.0 * 2.99999 / 1.99999;
     assert_close("p*", star.p as f64, 1000.0, 16.0 * f32::EPSILON as f64 * (1.0 + g3), 1000.0);
+}
+
+/// Both HLLC speeds round to the flow speeds (f32 velocities of 1e16 against sound speeds of
+/// 1e8, below their ulp): m_L = m_R = 0 and S* = 0/0. The cargo-fuzz finding: S* became S_L
+/// through `max`, and −S_R in the mirror. Every solver's answer mirrors bit for bit.
+#[test]
+fn solvers_mirror_when_the_sound_speeds_are_below_the_velocities_ulp() {
+    let gas = super::gas::<f32>(1.0027089843669377);
+    let (l, r) = (
+        (1.3868583478272853, 1.0843959226400768e16, 1.0843961455707782e16),
+        (1.0843961455707782e16, 1.0843961455707782e16, 1.0843961455707782e16),
+    );
+    let (a, b) = (st(&gas, Side::Left, l.0, l.1, l.2), st(&gas, Side::Right, r.0, r.1, r.2));
+    let (ma, mb) = laws::mirrored(&a, &b);
+    for (k, solver) in solvers::<f32>() {
+        if let (Ok(s), Ok(m)) = (solver.solve(&gas, &a, &b), solver.solve(&gas, &ma, &mb)) {
+            assert_eq!(laws::mirror_symmetry(&s, &m), Ok(()), "{k}: {s:?} {m:?}");
+        }
+    }
 }
