@@ -13,8 +13,8 @@ pub enum Reconstruction {
     #[default]
     FirstOrder,
     /// Each particle's values extrapolated to the pair midpoint along e with its gradients,
-    /// slope-limited against the pair's central difference with van Leer's harmonic limiter so
-    /// that the states stay between the two particles' values (monotone and positive).
+    /// limited by minmod of the differences on either side of it ([`limited_states`]), so that
+    /// the states stay between each particle's value and the pair mean (monotone and positive).
     SecondOrder,
 }
 
@@ -70,20 +70,30 @@ impl<T: Real, const D: usize> GradientSum<T, D> {
 }
 
 /// The states of a pair at its midpoint from the particles' values f_i, f_j at distance r and
-/// their slopes along the pair axis, each limited against the central slope (f_j − f_i)/r
-/// by `minmod`: monotone (each state lies between its particle's value and the pair mean,
-/// so the two never cross and no new extremum appears) and exact for a linear profile whose
-/// slopes are exact (docs/equations.md §4.10; Inutsuka 2002, Murante et al. 2011).
+/// their slopes s_i, s_j along the pair axis, limited as a TVD scheme limits a cell face on an
+/// unstructured grid (Darwish & Moukalled 2003; docs/equations.md §4.10): the slope of i is
+/// taken as the mean of the differences on either side of i, so that 2 s_i r − (f_j − f_i)
+/// is the difference on the far side of i from j, and the half-step to the midpoint is
+/// minmod of the two, halved:
+///
+/// f_L = f_i + ½ minmod(2 s_i r − Δ, Δ), f_R = f_j − ½ minmod(2 s_j r − Δ, Δ), Δ = f_j − f_i.
+///
+/// Monotone (each state lies between its particle's value and the pair mean, so the two never
+/// cross and no new extremum appears), exact for a linear profile whose slopes are exact, and
+/// first order across a jump between flat states (the far-side differences vanish there), where
+/// limiting the particle slope against the central one, minmod(s_i, Δ/r), still moved each state
+/// up to half-way to the mean.
 #[inline(always)]
 pub fn limited_states<T: Real>(f_i: T, f_j: T, slope_i: T, slope_j: T, r: T) -> (T, T) {
-    let half = T::lit(0.5) * r;
-    let central = (f_j - f_i) / r;
-    (f_i + half * minmod(slope_i, central), f_j - half * minmod(slope_j, central))
+    let d = f_j - f_i;
+    let two_r = T::lit(2.0) * r;
+    let half = T::lit(0.5);
+    (f_i + half * minmod(two_r * slope_i - d, d), f_j - half * minmod(two_r * slope_j - d, d))
 }
 
-/// The minmod limiter of a particle slope `a` against the central slope `b`: the smaller in
-/// magnitude when they agree in sign, else 0. With |slope| ≤ |b| each extrapolated state
-/// stays between its particle's value and the pair's mean, so the two states never cross.
+/// The minmod limiter of a difference `a` against the pair's difference `b`: the smaller in
+/// magnitude when they agree in sign, else 0. With |minmod| ≤ |b| each half-step state stays
+/// between its particle's value and the pair's mean, so the two states never cross.
 #[inline(always)]
 fn minmod<T: Real>(a: T, b: T) -> T {
     if a * b > T::zero() { if a.abs() < b.abs() { a } else { b } } else { T::zero() }
@@ -173,6 +183,16 @@ mod tests {
         for (f_i, f_j, l, r, _) in states(|x| if x < 0.3 { 1.0 } else { 0.125 }) {
             let mean = 0.5 * (f_i + f_j);
             assert!(between(l, f_i, mean) && between(r, mean, f_j), "{f_i} {f_j}: {l} {r}");
+        }
+    }
+
+    #[test]
+    fn a_step_between_flat_states_is_reconstructed_to_first_order() {
+        // The SPH slope of the particle next to the jump is nonzero (its kernel reaches across);
+        // the difference on its far side is zero, so the pair across the jump keeps its own
+        // values, as a TVD scheme keeps a cell next to a discontinuity first order.
+        for (f_i, f_j, l, r, _) in states(|x| if x < 0.3 { 1.0 } else { 0.125 }) {
+            assert_eq!((l, r), (f_i, f_j), "{f_i} {f_j}");
         }
     }
 
