@@ -58,19 +58,35 @@ pub(crate) fn wave_speeds<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>
             // predictable from problem to problem, and a mispredicted branch costs more than
             // the two square roots and the division of TSRS.
             let weak = p_pv < p_min || (p_max < T::lit(Anrs::Q_USER) * p_min && p_pv <= p_max);
-            let p_ts = tsrs::estimate(gas, l, r, tsrs::linearisation_pressure(p_pv, l, r)).0;
+            let p_ts = tsrs_pressure(gas, l, r, tsrs::linearisation_pressure(p_pv, l, r));
             let p = if weak { p_pv.max(T::zero()) } else { p_ts };
             // c_K q_K = √((p̂ + G6 p_K)/(G5 ρ_K)) for p̂ > p_K, with 1/(G5 ρ_K) formed from the
             // data alone, off the path from p̂ to the speeds (a multiplication there, not a
-            // division); for p̂ ≤ p_K the same expression at p̂ = p_K is
+            // division; both sides from one division, 1/(G5 ρ_L ρ_R), whose product is within
+            // the range in the problem's units); for p̂ ≤ p_K the same expression at p̂ = p_K is
             // √((1 + G6) p_K/(G5 ρ_K)) = √(γ p_K/ρ_K) = c_K, so no branch is needed.
-            let inv = |s: &State<T>| (gas.g5 * s.rho()).recip();
-            let (inv_l, inv_r) = (inv(l), inv(r));
+            let e = (gas.g5 * (l.rho() * r.rho())).recip();
+            let (inv_l, inv_r) = (r.rho() * e, l.rho() * e);
             let cq = |s: &State<T>, inv: T| ((p.max(s.p()) + gas.g6 * s.p()) * inv).sqrt();
             let (sl, sr) = (l.u() - cq(l, inv_l), r.u() + cq(r, inv_r));
             if sl < sr { (sl, sr) } else { davis() }
         }
     }
+}
+
+/// p* of TSRS (Toro 2009 eq. 9.42), p = (g_L p_L + g_R p_R − Δu)/(g_L + g_R) with g_K = 1/a_K,
+/// a_K = √((γ + 1)ρ_K/2) √(p₀ + G6 p_K), written with one division instead of three:
+/// p = p_L w_R + p_R w_L − Δu a_L a_R/(a_L + a_R), w_K = a_K/(a_L + a_R). Every term is a sum or
+/// product symmetric in the sides (mirror symmetry bit for bit), and a_L a_R/(a_L + a_R) ≤
+/// min(a_L, a_R), so Δu times it stays in range wherever g_K Δu does.
+#[inline(always)]
+fn tsrs_pressure<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>, p0: T) -> T {
+    let a = |s: &State<T>| (s.rho() * super::star::half_gamma_plus_one(gas)).sqrt() * (p0 + gas.g6 * s.p()).sqrt();
+    let (a_l, a_r) = (a(l), a(r));
+    let d = (a_l + a_r).recip();
+    let (w_l, w_r) = (a_l * d, a_r * d);
+    let p = (l.p() * w_r + r.p() * w_l) - (r.u() - l.u()) * ((a_l * a_r) * d);
+    p.max(T::zero())
 }
 
 /// The HLL solver (Harten, Lax & van Leer 1983; Toro 2009 §10.3): one intermediate state
