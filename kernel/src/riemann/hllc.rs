@@ -12,9 +12,9 @@ use crate::{IdealGas, Real};
 /// S* = (p_R − p_L + ρ_L u_L (S_L − u_L) − ρ_R u_R (S_R − u_R)) / (ρ_L (S_L − u_L) − ρ_R (S_R − u_R))
 ///
 /// (Toro 2009 §10.4.2), clamped to [S_L, S_R], and the star pressure
-/// p* = p_L + ρ_L (S_L − u_L)(S* − u_L) = p_R + ρ_R (S_R − u_R)(S* − u_R), evaluated as the
-/// mean of the two (equal in exact arithmetic; the mean is mirror-symmetric) and clamped to
-/// p* ≥ 0. The star state is (p*, u* = S*). Wave speeds: [`SpeedEstimate`], default Toro's
+/// p* = p_L + ρ_L (S_L − u_L)(S* − u_L) = p_R + ρ_R (S_R − u_R)(S* − u_R), which with
+/// m_K = ρ_K (S_K − u_K) is p* = (m_L p_R − m_R p_L − m_L m_R (u_R − u_L))/(m_L − m_R): from the
+/// same division as S* rather than after it (mirror-symmetric bit for bit), clamped to p* ≥ 0. The star state is (p*, u* = S*). Wave speeds: [`SpeedEstimate`], default Toro's
 /// pressure-based [`SpeedEstimate::PressureBased`] (Toro 2009 §10.5.2). The flux overrides
 /// the default with the HLLC flux F*_K = F_K + S_K (U*_K − U_K) (Toro 2009 eq. 10.39),
 /// with E*_K = (E_K (S_K − u_K) + (S* − u_K)(ρ_K (S_K − u_K) S* + p_K))/(S_K − S*), an
@@ -51,11 +51,13 @@ impl Default for Hllc {
     }
 }
 
-/// S_L, S_R, S*, and the mass fluxes m_K = ρ_K (S_K − u_K).
+/// S_L, S_R, S*, p* and the mass fluxes m_K = ρ_K (S_K − u_K).
 struct Waves<T> {
     sl: T,
     sr: T,
     s_star: T,
+    /// p* (unclamped).
+    p: T,
     m_l: T,
     m_r: T,
 }
@@ -66,11 +68,17 @@ fn waves<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>, est: SpeedEstim
     let m_l = l.rho() * (sl - l.u());
     let m_r = r.rho() * (sr - r.u());
     // m_L ≤ 0 < m_R or m_L < 0 ≤ m_R after the special cases, so the denominator is < 0.
-    let s_star = ((r.p() - l.p()) + (m_l * l.u() - m_r * r.u())) / (m_l - m_r);
+    let d = (m_l - m_r).recip();
+    let s_star = ((r.p() - l.p()) + (m_l * l.u() - m_r * r.u())) * d;
+    let p = ((m_l * r.p() - m_r * l.p()) - (m_l * m_r) * (r.u() - l.u())) * d;
     // 0/0 where both speeds round to the flow speeds (c_K below the velocities' ulp): the
-    // midpoint, which mirrors exactly; `max`/`min` would return S_L here and −S_R in the mirror.
-    let s_star = if s_star.is_nan() { T::lit(0.5) * (sl + sr) } else { s_star.max(sl).min(sr) };
-    Waves { sl, sr, s_star, m_l, m_r }
+    // midpoint and the mean pressure, which mirror exactly; `max`/`min` would return S_L here
+    // and −S_R in the mirror.
+    if s_star.is_nan() || p.is_nan() {
+        let half = T::lit(0.5);
+        return Waves { sl, sr, s_star: half * (sl + sr), p: half * (l.p() + r.p()), m_l, m_r };
+    }
+    Waves { sl, sr, s_star: s_star.max(sl).min(sr), p, m_l, m_r }
 }
 
 impl<T: Real> RiemannSolver<T> for Hllc {
@@ -105,9 +113,7 @@ impl Hllc {
             return finish(s);
         }
         let w = waves(gas, left, right, self.speeds);
-        let p =
-            T::lit(0.5) * ((left.p() + right.p()) + (w.m_l * (w.s_star - left.u()) + w.m_r * (w.s_star - right.u())));
-        from_estimate(gas, left, right, p, w.s_star)
+        from_estimate(gas, left, right, w.p, w.s_star)
     }
 
     /// (p*, u*) in the units of `scale::pressure_velocity`.
@@ -122,10 +128,7 @@ impl Hllc {
             return super::star::finish(s).map(|s| (s.p, s.u));
         }
         let w = waves(gas, left, right, self.speeds);
-        let p =
-            T::lit(0.5) * ((left.p() + right.p()) + (w.m_l * (w.s_star - left.u()) + w.m_r * (w.s_star - right.u())));
-        let u = w.s_star;
-        super::star::pressure_velocity_from_estimate(p, u)
+        super::star::pressure_velocity_from_estimate(w.p, w.s_star)
     }
 
     /// The HLLC flux in the units of `scale::flux`.
