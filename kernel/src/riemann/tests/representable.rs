@@ -267,7 +267,8 @@ fn trrs_uses_integer_powers_only_for_integer_g3() {
 
 /// Both HLLC speeds round to the flow speeds (f32 velocities of 1e16 against sound speeds of
 /// 1e8, below their ulp): m_L = m_R = 0 and S* = 0/0. The cargo-fuzz finding: S* became S_L
-/// through `max`, and −S_R in the mirror. Every solver's answer mirrors bit for bit.
+/// through `max`, and −S_R in the mirror. Every solver's answer mirrors bit for bit, and HLLC
+/// answers (p* = (…)/(m_L − m_R) is 0·∞ there too: without its guard it reported an overflow).
 #[test]
 fn solvers_mirror_when_the_sound_speeds_are_below_the_velocities_ulp() {
     let gas = super::gas::<f32>(1.0027089843669377);
@@ -278,8 +279,10 @@ fn solvers_mirror_when_the_sound_speeds_are_below_the_velocities_ulp() {
     let (a, b) = (st(&gas, Side::Left, l.0, l.1, l.2), st(&gas, Side::Right, r.0, r.1, r.2));
     let (ma, mb) = laws::mirrored(&a, &b);
     for (k, solver) in solvers::<f32>() {
-        if let (Ok(s), Ok(m)) = (solver.solve(&gas, &a, &b), solver.solve(&gas, &ma, &mb)) {
-            assert_eq!(laws::mirror_symmetry(&s, &m), Ok(()), "{k}: {s:?} {m:?}");
+        match (solver.solve(&gas, &a, &b), solver.solve(&gas, &ma, &mb)) {
+            (Ok(s), Ok(m)) => assert_eq!(laws::mirror_symmetry(&s, &m), Ok(()), "{k}: {s:?} {m:?}"),
+            // HLLC answers: S* is the midpoint of S_L = u_L and S_R = u_R, p* the mean pressure.
+            (s, m) => assert!(k != SolverKind::Hllc && s.is_err() == m.is_err(), "{k}: {s:?} {m:?}"),
         }
     }
 }
