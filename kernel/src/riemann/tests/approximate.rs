@@ -24,10 +24,14 @@ proptest! {
         let e = Exact::new(1e-14, 64).solve(&gas, &l, &r).unwrap();
         prop_assert_eq!((e.left_wave, e.right_wave), (Wave::Rarefaction, Wave::Rarefaction));
         let t = Trrs.solve(&gas, &l, &r).unwrap();
-        // Agreement to round-off of the problem: its condition number (|f_L| + |f_R| + |Δu|)
+        // Agreement to round-off of the problem: its condition number (scale of f's terms)
         // /(p f′(p*)) (large near vacuum, where p f′ = Σ c_K (p*/p_K)^{G1}/γ is small), times
         // G3 = 2γ/(γ − 1), by which TRRS's p* = (p^{G1})^{G3} amplifies the rounding of p^{G1}.
+        // The terms of a rarefaction's f_K = 2c_K/(γ − 1)((p/p_K)^{G1} − 1) are each as large
+        // as 2c_K/(γ − 1) and round at that scale, however small f_K is (p* = 0.998 p_L with
+        // c_L = 628 put |f_L| at 2e-4 of it, and the solvers 12ε apart).
         let (_, scale) = residual(g, l.primitive(), r.primitive(), p_star);
+        let scale = scale.max(2.0 * (l.c() + r.c()) / (g - 1.0));
         let slope = (l.c() * (p_star / l.p()).powf(gas.g1) + r.c() * (p_star / r.p()).powf(gas.g1)) / g;
         let tol = 64.0 * f64::EPSILON * (scale / slope) * (1.0 + gas.g3);
         prop_assert!((t.p - e.p).abs() <= tol * e.p, "p {} vs {}", t.p, e.p);

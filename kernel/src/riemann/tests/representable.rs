@@ -201,9 +201,22 @@ fn units_are_symmetric_and_follow_exact_scalings() {
 }
 
 /// The scaled solve of a problem in the fast path's range, multiplied back, against the
-/// direct solve: the scaling is exact (powers of two), so the two differ only where a power
-/// rounds differently (TRRS's p_K^{G1} and (·)^{G3}, the exact solver's z = p^{1/n}): within
-/// 64ε(1 + G3) of p* and of the velocity scale, in both precisions.
+/// direct solve: the scaling is exact (powers of two), but the states' derived quantities
+/// (c = √(γp/ρ), the powers of TRRS and of the exact solver) round differently in the two
+/// units, and each solver carries that rounding into p* with its own conditioning:
+/// - the exact solver and TRRS form p* as a power of a positive base (f(p) = −Δu by Newton,
+///   ((c_L + c_R − G7 Δu)/(…))^{G3}): within 64ε(1 + G3) of p* itself, times the conditioning
+///   of that base where it is a difference, (c_L + c_R + G7|Δu|)/(c_L + c_R − G7 Δu) (near
+///   vacuum generation p* has no relative accuracy: `f32`, γ = 2.52, Δu at 0.996 of the
+///   vacuum threshold, p* = 4.655e-7 came 6e-5 apart relative, with a conditioning of 500);
+/// - the acoustic solvers (PVRS, TSRS, HLL, HLLC, and ANRS which picks among them) form p*
+///   as a weighted sum p_L w_R + p_R w_L − Z Δu, whose terms can cancel to a p* many decades
+///   below them (a two-rarefaction problem gave p* = 2.1e-4 from terms of order 1, and
+///   scaled and direct solves 2.3e-13 apart relative to p*, 0.2ε of the terms): within
+///   64ε(1 + G3) of the largest term, max(p_L, p_R, Z̄|Δu|), Z̄ = (ρ_L c_L + ρ_R c_R)/2.
+///
+/// u* is within the same factor of the velocity scale |u_L| + |u_R| + c_L + c_R, in both
+/// precisions.
 fn scaled_equals_unscaled<T: Real>(g: f64, l: (f64, f64, f64), r: (f64, f64, f64)) -> Result<(), TestCaseError> {
     let gas = super::gas::<T>(g);
     let (a, b) = (st(&gas, Side::Left, l.0, l.1, l.2), st(&gas, Side::Right, r.0, r.1, r.2));
@@ -211,20 +224,38 @@ fn scaled_equals_unscaled<T: Real>(g: f64, l: (f64, f64, f64), r: (f64, f64, f64
     let (sa, sb) = (units.state(&gas, &a).unwrap(), units.state(&gas, &b).unwrap());
     let eps = T::epsilon().as_f64();
     let k = 64.0 * eps * (1.0 + 2.0 * g / (g - 1.0));
-    let vel = a.u().abs().as_f64() + b.u().abs().as_f64() + a.c().as_f64() + b.c().as_f64();
+    let f = |x: T| x.as_f64();
+    let vel = f(a.u()).abs() + f(b.u()).abs() + f(a.c()) + f(b.c());
+    let z = 0.5 * (f(a.rho()) * f(a.c()) + f(b.rho()) * f(b.c()));
+    let du = f(b.u()) - f(a.u());
+    let terms = f(a.p()).max(f(b.p())).max(z * du.abs());
+    let (sum, g7) = (f(a.c()) + f(b.c()), 0.5 * (g - 1.0));
+    let conditioning = (sum + g7 * du.abs()) / (sum - g7 * du).max(eps * (sum + g7 * du.abs()));
     for (kind, solver) in solvers::<T>() {
         let (Ok(x), Ok(y)) = (solver.solve(&gas, &a, &b), solver.solve(&gas, &sa, &sb)) else {
             continue; // an approximate estimate that overflows does so in both
         };
         let y = units.star(y);
         let (xp, yp) = (x.p.as_f64(), y.p.as_f64());
-        prop_assert!(
-            (xp - yp).abs() <= k * xp.max(a.p().as_f64().max(b.p().as_f64()) * 1e-30) + 1e-300,
-            "{kind} p* {xp} {yp}"
-        );
+        let scale = match kind {
+            SolverKind::Exact | SolverKind::Trrs => xp.max(yp) * conditioning,
+            _ => xp.max(yp).max(terms),
+        };
+        prop_assert!((xp - yp).abs() <= k * scale + 1e-300, "{kind} p* {xp} {yp}");
         prop_assert!((x.u.as_f64() - y.u.as_f64()).abs() <= k * vel, "{kind} u* {} {}", x.u, y.u);
     }
     Ok(())
+}
+
+/// The case CI's random seed found, where TSRS's p* is 5000 times below its terms.
+#[test]
+fn scaled_solve_of_a_cancelling_tsrs_estimate() {
+    let (l, r) = (
+        (13.464811442397995, -0.03641083798845286, 0.006549232402791462),
+        (1.8357360583622733, 1.6613404302863848, 1.0),
+    );
+    scaled_equals_unscaled::<f64>(1.4, l, r).unwrap();
+    scaled_equals_unscaled::<f32>(1.4, l, r).unwrap();
 }
 
 fn state_strategy() -> impl Strategy<Value = (f64, f64, f64)> {
