@@ -10,9 +10,9 @@ use crate::{IdealGas, Real};
 /// p* = [ (c_L + c_R − ½(γ − 1)(u_R − u_L)) / (c_L/p_L^{G1} + c_R/p_R^{G1}) ]^{1/G1},
 ///
 /// G1 = (γ − 1)/(2γ), with u* = ½(u_L + u_R) + ½[f_R(p*) − f_L(p*)] from the rarefaction
-/// branches f_K(p) = 2c_K/(γ − 1)·((p/p_K)^{G1} − 1) (Toro 2009 eqs. 4.6–4.9); (p*/p_K)^{G1}
-/// is the bracket above times p_K^{−G1}, so u* needs no further power. A cold state
-/// (p_K = 0) contributes c_K/p_K^{G1} → 0.
+/// branches f_K(p) = 2c_K/(γ − 1)·((p/p_K)^{G1} − 1) (Toro 2009 eqs. 4.6–4.9). Evaluated
+/// with a single power, of the pressure ratio (see `two_rarefactions`); u* and the star
+/// densities need no further one. A cold state (p_K = 0) contributes c_K/p_K^{G1} → 0.
 ///
 /// Guarantees: p* ≥ 0; **exact** (to round-off) whenever both waves of the exact solution are
 /// rarefactions; the vacuum condition is the exact one. When there is a shock, p* is too high
@@ -62,10 +62,16 @@ pub(crate) struct TwoRarefactions<T> {
     pub y_r: Option<T>,
 }
 
-/// Toro 2009 eq. 9.36 with y_K = p*^{G1}/p_K^{G1} = base·w_K/c_K, which costs no further power
-/// (the isentropic star densities ρ_K y_K^{2/(γ−1)} then need none either). p* = base^{G3} is
-/// base^n by multiplications when G3 is an integer n ([`IdealGas::integer_g3`]: γ = 5/3, 7/5,
-/// …), so that TRRS evaluates two powers (p_K^{G1}), not five.
+/// Toro 2009 eq. 9.36 with one power instead of two. Dividing numerator and denominator by
+/// p_lo^{G1}, lo the side of lower pressure, gives y_lo = (p*/p_lo)^{G1} = N/(c_lo + c_hi q)
+/// with N = c_L + c_R − G7 Δu and q = (p_lo/p_hi)^{G1} ∈ [0, 1], then y_hi = y_lo q and
+/// p* = p_hi y_hi^{G3}: q is the only power of a pressure (the ratio, not each p_K, so no
+/// p_K^{G1} under- or overflows either), and the star sound speeds c*_K = c_K y_K and the
+/// isentropic star densities need none. y_hi^{G3} is y_hi^n by multiplications when G3 is an
+/// integer n ([`IdealGas::integer_g3`]: γ = 5/3, 7/5, …). The side roles follow the
+/// pressures, not left and right, so a mirrored problem takes the same operations (equal
+/// pressures give q = 1 exactly). A cold side (p_lo = 0, c_lo = 0) drops out of eq. 9.36:
+/// y_hi = N/c_hi.
 #[inline(always)]
 pub(crate) fn two_rarefactions<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>) -> TwoRarefactions<T> {
     let du = r.u() - l.u();
@@ -73,12 +79,48 @@ pub(crate) fn two_rarefactions<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &Sta
     if num <= T::zero() {
         return TwoRarefactions { p: T::zero(), u: T::lit(0.5) * (l.u() + r.u()), y_l: None, y_r: None };
     }
+    let left_high = l.p() >= r.p();
+    let (hi, lo) = if left_high { (l, r) } else { (r, l) };
+    let (y_hi, y_lo) = if lo.p() > T::zero() {
+        let q = pow(lo.p() / hi.p(), gas.g1);
+        let y_lo = num / (lo.c() + hi.c() * q);
+        (y_lo * q, y_lo)
+    } else {
+        (num / hi.c(), T::zero())
+    };
+    let p = hi.p() * g3_power(gas, y_hi);
+    if !(T::min_positive_value()..T::infinity()).contains(&p) {
+        // y_hi^{G3} = p*/p_hi out of the normal range while p* may not be (p_hi far from 1):
+        // the two-power form, which forms p*^{G1} itself.
+        return by_weights(gas, l, r, num);
+    }
+    let (y_l, y_r) = if left_high { (y_hi, y_lo) } else { (y_lo, y_hi) };
+    let (c_l, c_r) = (l.c() * y_l, r.c() * y_r); // c*_K = c_K y_K
+    let f_l = gas.g4 * (c_l - l.c());
+    let f_r = gas.g4 * (c_r - r.c());
+    let u = T::lit(0.5) * (l.u() + r.u()) + T::lit(0.5) * (f_r - f_l);
+    let y = |y: T, s: &State<T>| if s.p() > T::zero() && p > T::zero() { Some(y) } else { None };
+    TwoRarefactions { p, u, y_l: y(y_l, l), y_r: y(y_r, r) }
+}
+
+/// x^{G3}, by multiplications when G3 is an integer.
+#[inline(always)]
+fn g3_power<T: Real>(gas: &IdealGas<T>, x: T) -> T {
+    match gas.integer_g3() {
+        Some(n) => super::star::powi_small(x, n),
+        None => pow(x, gas.g3), // 1/G1 = G3
+    }
+}
+
+/// Toro 2009 eq. 9.36 as written, p*^{G1} = N/(c_L/p_L^{G1} + c_R/p_R^{G1}), y_K = p*^{G1}
+/// c_K^{-1}/p_K^{-G1}: for a p* below the normal range, where [`two_rarefactions`]' y_hi^{G3}
+/// has lost its digits. `num` = N > 0.
+#[cold]
+#[inline(never)]
+pub(crate) fn by_weights<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>, num: T) -> TwoRarefactions<T> {
     let (w_l, w_r) = (weight(gas, l), weight(gas, r));
     let base = num / (w_l + w_r); // = p*^{G1}
-    let p = match gas.integer_g3() {
-        Some(n) => super::star::powi_small(base, n),
-        None => pow(base, gas.g3), // 1/G1 = G3
-    };
+    let p = g3_power(gas, base);
     let (c_l, c_r) = (w_l * base, w_r * base); // c*_K = c_K y_K
     let f_l = gas.g4 * (c_l - l.c());
     let f_r = gas.g4 * (c_r - r.c());

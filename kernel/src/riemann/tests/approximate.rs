@@ -42,6 +42,33 @@ proptest! {
     }
 }
 
+proptest! {
+    /// TRRS's one-power form (p_lo^{G1} divided out, one power of the pressure ratio) is
+    /// Toro 2009 eq. 9.36 as written: p* agrees to G3 times the rounding of p*^{G1} (a few
+    /// operations of relative error ε each: the power, two divisions, a sum of positive
+    /// terms), u* to that at the scale of the sound speeds, with a cold side (p_K = 0) among
+    /// the cases. No special case applies: the states approach or recede slowly.
+    #[test]
+    fn trrs_one_power_form_is_eq_9_36(
+        rho_l in -3.0..3.0f64, rho_r in -3.0..3.0f64, p_l in -6.0..6.0f64, p_r in -6.0..6.0f64,
+        du in -3.0..0.5f64, cold in 0..4u8, g in prop_oneof![Just(1.4), Just(5.0 / 3.0), 1.1..3.0f64],
+    ) {
+        let gas = gas::<f64>(g);
+        let p_l = if cold == 0 { 0.0 } else { 10f64.powf(p_l) };
+        let p_r = 10f64.powf(p_r);
+        let l = st(&gas, Side::Left, 10f64.powf(rho_l), 0.0, p_l);
+        let r0 = st(&gas, Side::Right, 10f64.powf(rho_r), 0.0, p_r);
+        let r = st(&gas, Side::Right, r0.rho(), du * (l.c() + r0.c()), p_r);
+        let num = (l.c() + r.c()) - gas.g7 * (r.u() - l.u());
+        prop_assume!(num > 0.0);
+        let (a, b) = (crate::riemann::trrs::two_rarefactions(&gas, &l, &r), crate::riemann::trrs::by_weights(&gas, &l, &r, num));
+        let tol = 16.0 * f64::EPSILON * gas.g3;
+        prop_assert!((a.p - b.p).abs() <= tol * b.p, "p {} vs {}", a.p, b.p);
+        prop_assert!((a.u - b.u).abs() <= tol * gas.g4 * (l.c() + r.c() + (r.u() - l.u()).abs()), "u {} vs {}", a.u, b.u);
+        prop_assert_eq!((a.y_l.is_some(), a.y_r.is_some()), (b.y_l.is_some(), b.y_r.is_some()));
+    }
+}
+
 #[test]
 fn pvrs_matches_its_formula_and_clamps() {
     let gas = gas::<f64>(G);
