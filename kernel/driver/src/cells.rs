@@ -113,7 +113,60 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
         mut f: impl FnMut(usize, Vector<T, D>),
     ) {
         let radius2 = radius * radius;
-        let reach = radius + drift;
+        self.for_each_cell(x_i, radius + drift, |range, image| {
+            let offset = range.start;
+            for (k, &x_j) in positions[range].iter().enumerate() {
+                let d = image.separation(&self.domain, x_j);
+                if d.norm2() < radius2 {
+                    f(offset + k, d);
+                }
+            }
+        });
+    }
+
+    /// Appends to `out` every `(j, r_ij, |r_ij|)` that [`for_each_within`](Self::for_each_within)
+    /// visits, in the same order. Each candidate of a cell is written and kept or overwritten
+    /// by the next one (the count advances by the comparison), with no branch on whether it is
+    /// within the radius: about one candidate in six is, in 3D, so that branch would be
+    /// mispredicted for a sixth of the candidates or more. The norms are taken afterwards over
+    /// the kept ones, a loop the compiler vectorises.
+    #[inline]
+    pub fn gather_within(
+        &self,
+        positions: &[Vector<T, D>],
+        x_i: Vector<T, D>,
+        radius: T,
+        drift: T,
+        out: &mut Vec<(usize, Vector<T, D>, T)>,
+    ) {
+        let radius2 = radius * radius;
+        let first = out.len();
+        let mut n = first;
+        self.for_each_cell(x_i, radius + drift, |range, image| {
+            let offset = range.start;
+            // Room for every candidate of the cell, so that the unconditional write is in
+            // bounds; the surplus is cut off at the end.
+            let need = n + range.len();
+            if out.len() < need {
+                out.resize(need.max(2 * out.len()), (0, Vector::zero(), T::zero()));
+            }
+            for (k, &x_j) in positions[range].iter().enumerate() {
+                let d = image.separation(&self.domain, x_j);
+                let r2 = d.norm2();
+                out[n] = (offset + k, d, r2);
+                n += usize::from(r2 < radius2);
+            }
+        });
+        out.truncate(n);
+        for c in &mut out[first..] {
+            c.2 = c.2.sqrt();
+        }
+    }
+
+    /// Calls `f(range, image)` for every cell within `reach` of `x_i`, `range` the cell's
+    /// particles and `image` how their separations from `x_i` are formed.
+    #[inline(always)]
+    fn for_each_cell(&self, x_i: Vector<T, D>, reach: T, mut f: impl FnMut(core::ops::Range<usize>, Image<T, D>)) {
         // Per direction: the first cell and the count of cells to visit (each once), and
         // whether the search wraps around the whole periodic box.
         let mut first = [0i64; D];
@@ -159,22 +212,7 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
                 }
             }
             let range = self.start[cell] as usize..self.start[cell + 1] as usize;
-            let offset = range.start;
-            if spans_box {
-                for (k, &x_j) in positions[range].iter().enumerate() {
-                    let d = self.domain.minimum_image(x_i - x_j);
-                    if d.norm2() < radius2 {
-                        f(offset + k, d);
-                    }
-                }
-            } else {
-                for (k, &x_j) in positions[range].iter().enumerate() {
-                    let d = x_shifted - x_j;
-                    if d.norm2() < radius2 {
-                        f(offset + k, d);
-                    }
-                }
-            }
+            f(range, if spans_box { Image::Minimum(x_i) } else { Image::Shifted(x_shifted) });
             let mut k = 0;
             loop {
                 if k == D {
@@ -187,6 +225,25 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
                 idx[k] = 0;
                 k += 1;
             }
+        }
+    }
+}
+
+/// How a cell's particles are separated from the query point: by the minimum image (the
+/// search wraps the whole periodic box), or from the query point shifted by the period of the
+/// cell visited (one subtraction per component).
+#[derive(Clone, Copy)]
+enum Image<T, const D: usize> {
+    Minimum(Vector<T, D>),
+    Shifted(Vector<T, D>),
+}
+
+impl<T: Real, const D: usize> Image<T, D> {
+    #[inline(always)]
+    fn separation(&self, domain: &Domain<T, D>, x_j: Vector<T, D>) -> Vector<T, D> {
+        match *self {
+            Image::Minimum(x_i) => domain.minimum_image(x_i - x_j),
+            Image::Shifted(x) => x - x_j,
         }
     }
 }
@@ -259,6 +316,13 @@ mod tests {
         for i in 0..n {
             let mut found = Vec::new();
             grid.for_each_within(&sorted, sorted[i], radius, drift, |j, _| found.push(j));
+            // The branch-free gather lists the same candidates, separations and norms, in the
+            // same order, appended after what the buffer held.
+            let mut visited = vec![(usize::MAX, Vector::zero(), -1.0)];
+            grid.for_each_within(&sorted, sorted[i], radius, drift, |j, d| visited.push((j, d, d.norm())));
+            let mut gathered = vec![(usize::MAX, Vector::zero(), -1.0)];
+            grid.gather_within(&sorted, sorted[i], radius, drift, &mut gathered);
+            assert_eq!(gathered, visited, "D={D} periodic={periodic} i={i}");
             found.sort();
             assert_eq!(found, brute(&domain, &sorted, sorted[i], radius), "D={D} periodic={periodic} i={i}");
         }

@@ -81,7 +81,7 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
                     }
                     let h = loop {
                         candidates.clear();
-                        neighbours.gather(positions, i, reach, |j, d| candidates.push((j, d, d.norm())));
+                        neighbours.gather_into(positions, i, reach, candidates);
                         masses.clear();
                         masses.extend(candidates.iter().map(|&(j, _, r)| (work[j].mass, r)));
                         match smoothing.solve(kernel, pi.mass, pi.h, masses, reach) {

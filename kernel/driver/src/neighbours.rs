@@ -115,6 +115,19 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
         self.grid.for_each_within(positions, positions[i], radius, self.drift, f);
     }
 
+    /// Appends `(j, r_ij, |r_ij|)` to `out` for every j that [`gather`](Self::gather) visits,
+    /// in the same order, without a branch per candidate (see [`CellGrid::gather_within`]).
+    #[inline]
+    pub fn gather_into(
+        &self,
+        positions: &[Vector<T, D>],
+        i: usize,
+        radius: T,
+        out: &mut Vec<(usize, Vector<T, D>, T)>,
+    ) {
+        self.grid.gather_within(positions, positions[i], radius, self.drift, out);
+    }
+
     /// The radius a query must cover to find every j whose support (at most the small-support
     /// threshold, the main grid's cell width) reaches i; larger ones are listed by
     /// [`for_each_large_reaching`](Self::for_each_large_reaching).
