@@ -489,9 +489,25 @@ where
         let cons = conservative_scale(claims.conservative, &lp, &rp, vel);
         let tp = fb * tol_p(a, g3, sigma_p, sw.p, acc_p, cons) + 4.0 * a.min_pos;
         let tu = fv * tol_u(a, g3, sigma_u, sw.u, vel, acc_u) + 4.0 * a.min_pos;
-        if let Err(v) = laws::close(Law::Scaling, "p*", y.p, fb * sw.p, tp)
-            .and_then(|_| laws::close(Law::Scaling, "u*", y.u, fv * sw.u, tu))
+        let judge = |tp: f64, tu: f64| {
+            laws::close(Law::Scaling, "p*", y.p, fb * sw.p, tp)
+                .and_then(|_| laws::close(Law::Scaling, "u*", y.u, fv * sw.u, tu))
+        };
+        let mut verdict = judge(tp, tu);
+        if verdict.is_err()
+            && a.bits < 53
+            && let Some(base) = &s64
         {
+            // Each of the two answers may differ from the f64 answer by what T's own rounding
+            // of the data moves it, which the η probes extrapolate linearly and a nonlinear
+            // dependence escapes (p* ∝ (c_L + c_R − G7 Δu)^{G3} next to a vacuum, with that
+            // difference below its rounding): the direct probes of the f32-vs-f64 law, asked
+            // only where the linear tolerance did not suffice.
+            let (dp, du) =
+                probe_at(&inst.t64, &gas64, &lp, &rp, base, vel, claims.conservative, K_DIRECT * a.eps, &PATTERNS);
+            verdict = judge(tp + 2.0 * fb * dp, tu + 2.0 * fv * du);
+        }
+        if let Err(v) = verdict {
             push(v, case_problem, Some(problem_of(&gas, &xl, &xr)), None);
         }
     }

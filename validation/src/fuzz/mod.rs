@@ -85,7 +85,10 @@
 //! - **Scaling invariance** on an *exact* scaling: ρ × 4^i, p × 4^j, u × 2^(j−i), so that the
 //!   data, the sound speeds and every product and quotient of the solvers scale exactly, and
 //!   only powers (TRRS's p_K^{G1}, the exact solver's p^{1/G3}) round differently; b·p* and
-//!   √(b/a)·u* must agree within b·tol_p and √(b/a)·tol_u.
+//!   √(b/a)·u* must agree within b·tol_p and √(b/a)·tol_u; in `f32`, where that fails,
+//!   within it plus twice b (√(b/a)) times the change of the `f64` answer under the direct
+//!   probes of the f32-against-f64 law below (each answer errs by what `f32`'s own rounding of
+//!   the data moves it, which is not linear next to a vacuum).
 //! - **Consistency**: identical states give that state, bit for bit for the solvers that
 //!   claim it (exact, PVRS, ANRS: their formulas reduce exactly) and for cold states; within
 //!   16ε(1 + G3 + ρu²/p)(1 + |u|/c)·p and 64ε(|u| + c) for the others (TRRS's p* = (p^{G1})^{G3}

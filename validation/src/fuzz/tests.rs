@@ -146,3 +146,19 @@ fn invalid_input_gets_typed_errors() {
     assert!(rep.checks > 10_000);
     assert_eq!(rep.failures, 0, "{:?}", rep.examples);
 }
+
+/// Found by `fuzz riemann --solver all --precision f32 --cases 10000000 --seed 7`: a problem
+/// 2e-9 (relative) short of generating a vacuum, where f32's p* ∝ (c_L + c_R − G7 Δu)^{G3}
+/// is set by the rounding of that difference (7e-40 for the problem, 2e-34 for it scaled by
+/// 4 in pressure, both within f32's reach of the exact p*). The η probes extrapolate the
+/// sensitivity linearly and miss the power; the scaling law must allow for f32's own
+/// rounding of the data.
+#[test]
+fn a_near_vacuum_f32_answer_is_judged_by_its_own_rounding() {
+    let c = cases::case(7, 1_905_660);
+    assert_eq!(c.family.name(), "vacuum-generation");
+    for kind in SolverKind::ALL {
+        let found = check_case(&kind, &c, "f32", false);
+        assert!(found.is_empty(), "{}: {:?}", kind.name(), found.iter().map(|f| f.violation).collect::<Vec<_>>());
+    }
+}
