@@ -314,15 +314,14 @@ mod tests {
             *p += *k * (2.0 * drift / (D as f64).sqrt());
         }
         for i in 0..n {
-            let mut found = Vec::new();
-            grid.for_each_within(&sorted, sorted[i], radius, drift, |j, _| found.push(j));
-            // The branch-free gather lists the same candidates, separations and norms, in the
-            // same order, appended after what the buffer held.
             let mut visited = vec![(usize::MAX, Vector::zero(), -1.0)];
             grid.for_each_within(&sorted, sorted[i], radius, drift, |j, d| visited.push((j, d, d.norm())));
+            // The branch-free gather lists the same candidates, separations and norms, in the
+            // same order, appended after what the buffer held.
             let mut gathered = vec![(usize::MAX, Vector::zero(), -1.0)];
             grid.gather_within(&sorted, sorted[i], radius, drift, &mut gathered);
             assert_eq!(gathered, visited, "D={D} periodic={periodic} i={i}");
+            let mut found: Vec<usize> = visited[1..].iter().map(|&(j, _, _)| j).collect();
             found.sort();
             assert_eq!(found, brute(&domain, &sorted, sorted[i], radius), "D={D} periodic={periodic} i={i}");
         }

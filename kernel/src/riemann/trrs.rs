@@ -95,12 +95,19 @@ pub(crate) fn two_rarefactions<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &Sta
         return by_weights(gas, l, r, num);
     }
     let (y_l, y_r) = if left_high { (y_hi, y_lo) } else { (y_lo, y_hi) };
-    let (c_l, c_r) = (l.c() * y_l, r.c() * y_r); // c*_K = c_K y_K
-    let f_l = gas.g4 * (c_l - l.c());
-    let f_r = gas.g4 * (c_r - r.c());
+    assemble(gas, l, r, p, (l.c() * y_l, r.c() * y_r), (y_l, y_r))
+}
+
+/// The two-rarefaction solution from p*, the star sound speeds c*_K = c_K y_K and y_K:
+/// u* = ½(u_L + u_R) + ½(f_R − f_L) with f_K = 2/(γ − 1)·(c*_K − c_K) (Toro 2009 eqs. 4.6–4.9),
+/// y_K kept where it is defined (p_K > 0 and p* > 0).
+#[inline(always)]
+fn assemble<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>, p: T, c: (T, T), y: (T, T)) -> TwoRarefactions<T> {
+    let f_l = gas.g4 * (c.0 - l.c());
+    let f_r = gas.g4 * (c.1 - r.c());
     let u = T::lit(0.5) * (l.u() + r.u()) + T::lit(0.5) * (f_r - f_l);
-    let y = |y: T, s: &State<T>| if s.p() > T::zero() && p > T::zero() { Some(y) } else { None };
-    TwoRarefactions { p, u, y_l: y(y_l, l), y_r: y(y_r, r) }
+    let keep = |y: T, s: &State<T>| if s.p() > T::zero() && p > T::zero() { Some(y) } else { None };
+    TwoRarefactions { p, u, y_l: keep(y.0, l), y_r: keep(y.1, r) }
 }
 
 /// x^{G3}, by multiplications when G3 is an integer.
@@ -120,13 +127,9 @@ fn g3_power<T: Real>(gas: &IdealGas<T>, x: T) -> T {
 pub(crate) fn by_weights<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>, num: T) -> TwoRarefactions<T> {
     let (w_l, w_r) = (weight(gas, l), weight(gas, r));
     let base = num / (w_l + w_r); // = p*^{G1}
-    let p = g3_power(gas, base);
     let (c_l, c_r) = (w_l * base, w_r * base); // c*_K = c_K y_K
-    let f_l = gas.g4 * (c_l - l.c());
-    let f_r = gas.g4 * (c_r - r.c());
-    let u = T::lit(0.5) * (l.u() + r.u()) + T::lit(0.5) * (f_r - f_l);
-    let y = |c_star: T, s: &State<T>| if s.p() > T::zero() && p > T::zero() { Some(c_star / s.c()) } else { None };
-    TwoRarefactions { p, u, y_l: y(c_l, l), y_r: y(c_r, r) }
+    // y_K = c*_K/c_K (NaN for a cold side, where `assemble` drops it).
+    assemble(gas, l, r, g3_power(gas, base), (c_l, c_r), (c_l / l.c(), c_r / r.c()))
 }
 
 impl<T: Real> RiemannSolver<T> for Trrs {
