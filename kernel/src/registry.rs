@@ -16,7 +16,7 @@ use core::fmt;
 /// let e = "quintic".parse::<KernelKind>().unwrap_err();
 /// assert_eq!(
 ///     e.to_string(),
-///     "unknown kernel 'quintic' (expected cubic-spline, wendland-c2, wendland-c4, wendland-c6 or gaussian)"
+///     "unknown kernel 'quintic' (expected cubic-spline, wendland-c2, wendland-c4, wendland-c6, gaussian or quintic-spline)"
 /// );
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -93,7 +93,7 @@ fn precision_of_kernels_and_riemann_solvers_is_a_few_epsilon_typically() {
     let eps = f32::EPSILON as f64;
     let k = json(&["precision", "kernels", "--samples", "500", "--json"]);
     let rows = k["kernels"].as_array().unwrap();
-    assert_eq!(rows.len(), 15, "five kernels in three dimensions");
+    assert_eq!(rows.len(), 18, "six kernels in three dimensions");
     for r in rows {
         for f in ["w", "gradient", "dw_dh"] {
             // Typical: a few ε (a handful of roundings); worst: the ill-conditioned points

@@ -11,7 +11,7 @@ use std::io::Write;
 #[derive(Debug, Args)]
 #[command(allow_negative_numbers = true)]
 pub struct KernelArgs {
-    /// The kernel: cubic-spline, wendland-c2, wendland-c4, wendland-c6 or gaussian.
+    /// The kernel: cubic-spline, wendland-c2, wendland-c4, wendland-c6, gaussian or quintic-spline.
     #[arg(long, value_parser = args::named::<KernelKind>)]
     pub name: KernelKind,
     /// Spatial dimension (1, 2 or 3).

@@ -131,6 +131,11 @@
 #define GDISPH_KERNEL_GAUSSIAN 4
 
 /**
+ * The quintic spline M6 (γ_K = 3).
+ */
+#define GDISPH_KERNEL_QUINTIC_SPLINE 5
+
+/**
  * `GDISPH_SOLVER_*`: the exact solver (Toro 2009 ch. 4, default tolerance and cap).
  */
 #define GDISPH_SOLVER_EXACT 0
@@ -590,7 +595,7 @@ typedef struct gdisph_particle_f32 {
      */
     float u;
     /**
-     * Smoothing length h_i (support radius H = γ_K h_i; γ_K = 2, or 3 for the Gaussian).
+     * Smoothing length h_i (support radius H = γ_K h_i; γ_K = 2, or 3 for the quintic spline and the Gaussian).
      */
     float h;
 } gdisph_particle_f32;
@@ -741,7 +746,7 @@ typedef struct gdisph_particle_f64 {
      */
     double u;
     /**
-     * Smoothing length h_i (support radius H = γ_K h_i; γ_K = 2, or 3 for the Gaussian).
+     * Smoothing length h_i (support radius H = γ_K h_i; γ_K = 2, or 3 for the quintic spline and the Gaussian).
      */
     double h;
 } gdisph_particle_f64;
@@ -3285,6 +3290,512 @@ int gdisph_kernel_gaussian_support_radius_f32(float h, float *radius);
  * `radius` must be NULL or point to writable storage for one double.
  */
 int gdisph_kernel_gaussian_support_radius_f64(double h, double *radius);
+
+/**
+ * @brief W(r, h) of the quintic spline M6 kernel in 1D (float).
+ *
+ * W(r, h) = σ_1 / H^1 · f(r/H), H = 3 h, f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_1 = 1/40; W = 0 for r ≥ H.
+ *
+ * @param r the distance r ≥ 0.
+ * @param h the smoothing length h > 0.
+ * @param w where to write W(r, h).
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless r ≥ 0 and h > 0 are finite;
+ * GDISPH_ERR_OVERFLOW if W is not finite (h so small that H^−D overflows);
+ * GDISPH_ERR_NULL_POINTER if w is NULL.
+ *
+ * # Safety
+ *
+ * `w` must be NULL or point to writable storage for one float.
+ */
+int gdisph_kernel_quintic_spline_w_1d_f32(float r,
+                                          float h,
+                                          float *w);
+
+/**
+ * @brief ∂W/∂r of the quintic spline M6 kernel in 1D (float).
+ *
+ * ∂W/∂r = σ_1 / H^(1+1) · f′(r/H), H = 3 h, f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_1 = 1/40; 0 for r ≥ H.
+ *
+ * @param r the distance r ≥ 0.
+ * @param h the smoothing length h > 0.
+ * @param dw_dr where to write ∂W/∂r at fixed h.
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless r ≥ 0 and h > 0 are finite;
+ * GDISPH_ERR_OVERFLOW if the value is not finite; GDISPH_ERR_NULL_POINTER if dw_dr is NULL.
+ *
+ * # Safety
+ *
+ * `dw_dr` must be NULL or point to writable storage for one float.
+ */
+int gdisph_kernel_quintic_spline_dw_dr_1d_f32(float r,
+                                              float h,
+                                              float *dw_dr);
+
+/**
+ * @brief ∂W/∂h of the quintic spline M6 kernel in 1D (float).
+ *
+ * ∂W/∂h = −(1 W + r ∂W/∂r)/h at fixed r (the scaling identity of W = h^−1 F(r/h)),
+ * with W(r, h) = σ_1 / H^1 · f(r/H), H = 3 h, f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_1 = 1/40.
+ *
+ * @param r the distance r ≥ 0.
+ * @param h the smoothing length h > 0.
+ * @param dw_dh where to write ∂W/∂h at fixed r.
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless r ≥ 0 and h > 0 are finite;
+ * GDISPH_ERR_OVERFLOW if the value is not finite; GDISPH_ERR_NULL_POINTER if dw_dh is NULL.
+ *
+ * # Safety
+ *
+ * `dw_dh` must be NULL or point to writable storage for one float.
+ */
+int gdisph_kernel_quintic_spline_dw_dh_1d_f32(float r,
+                                              float h,
+                                              float *dw_dh);
+
+/**
+ * @brief W, ∂W/∂r and ∂W/∂h of the quintic spline M6 kernel in 1D together (float).
+ *
+ * W = σ_1 / H^1 · f(r/H), ∂W/∂r = σ_1 / H^(1+1) · f′(r/H),
+ * ∂W/∂h = −(1 W + r ∂W/∂r)/h, H = 3 h, f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_1 = 1/40.
+ *
+ * @param r the distance r ≥ 0.
+ * @param h the smoothing length h > 0.
+ * @param value where to write the three values.
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless r ≥ 0 and h > 0 are finite;
+ * GDISPH_ERR_OVERFLOW if a value is not finite; GDISPH_ERR_NULL_POINTER if value is NULL.
+ *
+ * # Safety
+ *
+ * `value` must be NULL or point to a writable gdisph_kernel_value_f32.
+ */
+int gdisph_kernel_quintic_spline_evaluate_1d_f32(float r,
+                                                 float h,
+                                                 struct gdisph_kernel_value_f32 *value);
+
+/**
+ * @brief W(r, h) of the quintic spline M6 kernel in 2D (float).
+ *
+ * W(r, h) = σ_2 / H^2 · f(r/H), H = 3 h, f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_2 = 63/(478π); W = 0 for r ≥ H.
+ *
+ * @param r the distance r ≥ 0.
+ * @param h the smoothing length h > 0.
+ * @param w where to write W(r, h).
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless r ≥ 0 and h > 0 are finite;
+ * GDISPH_ERR_OVERFLOW if W is not finite (h so small that H^−D overflows);
+ * GDISPH_ERR_NULL_POINTER if w is NULL.
+ *
+ * # Safety
+ *
+ * `w` must be NULL or point to writable storage for one float.
+ */
+int gdisph_kernel_quintic_spline_w_2d_f32(float r,
+                                          float h,
+                                          float *w);
+
+/**
+ * @brief ∂W/∂r of the quintic spline M6 kernel in 2D (float).
+ *
+ * ∂W/∂r = σ_2 / H^(2+1) · f′(r/H), H = 3 h, f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_2 = 63/(478π); 0 for r ≥ H.
+ *
+ * @param r the distance r ≥ 0.
+ * @param h the smoothing length h > 0.
+ * @param dw_dr where to write ∂W/∂r at fixed h.
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless r ≥ 0 and h > 0 are finite;
+ * GDISPH_ERR_OVERFLOW if the value is not finite; GDISPH_ERR_NULL_POINTER if dw_dr is NULL.
+ *
+ * # Safety
+ *
+ * `dw_dr` must be NULL or point to writable storage for one float.
+ */
+int gdisph_kernel_quintic_spline_dw_dr_2d_f32(float r,
+                                              float h,
+                                              float *dw_dr);
+
+/**
+ * @brief ∂W/∂h of the quintic spline M6 kernel in 2D (float).
+ *
+ * ∂W/∂h = −(2 W + r ∂W/∂r)/h at fixed r (the scaling identity of W = h^−2 F(r/h)),
+ * with W(r, h) = σ_2 / H^2 · f(r/H), H = 3 h, f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_2 = 63/(478π).
+ *
+ * @param r the distance r ≥ 0.
+ * @param h the smoothing length h > 0.
+ * @param dw_dh where to write ∂W/∂h at fixed r.
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless r ≥ 0 and h > 0 are finite;
+ * GDISPH_ERR_OVERFLOW if the value is not finite; GDISPH_ERR_NULL_POINTER if dw_dh is NULL.
+ *
+ * # Safety
+ *
+ * `dw_dh` must be NULL or point to writable storage for one float.
+ */
+int gdisph_kernel_quintic_spline_dw_dh_2d_f32(float r,
+                                              float h,
+                                              float *dw_dh);
+
+/**
+ * @brief W, ∂W/∂r and ∂W/∂h of the quintic spline M6 kernel in 2D together (float).
+ *
+ * W = σ_2 / H^2 · f(r/H), ∂W/∂r = σ_2 / H^(2+1) · f′(r/H),
+ * ∂W/∂h = −(2 W + r ∂W/∂r)/h, H = 3 h, f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_2 = 63/(478π).
+ *
+ * @param r the distance r ≥ 0.
+ * @param h the smoothing length h > 0.
+ * @param value where to write the three values.
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless r ≥ 0 and h > 0 are finite;
+ * GDISPH_ERR_OVERFLOW if a value is not finite; GDISPH_ERR_NULL_POINTER if value is NULL.
+ *
+ * # Safety
+ *
+ * `value` must be NULL or point to a writable gdisph_kernel_value_f32.
+ */
+int gdisph_kernel_quintic_spline_evaluate_2d_f32(float r,
+                                                 float h,
+                                                 struct gdisph_kernel_value_f32 *value);
+
+/**
+ * @brief W(r, h) of the quintic spline M6 kernel in 3D (float).
+ *
+ * W(r, h) = σ_3 / H^3 · f(r/H), H = 3 h, f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_3 = 9/(40π); W = 0 for r ≥ H.
+ *
+ * @param r the distance r ≥ 0.
+ * @param h the smoothing length h > 0.
+ * @param w where to write W(r, h).
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless r ≥ 0 and h > 0 are finite;
+ * GDISPH_ERR_OVERFLOW if W is not finite (h so small that H^−D overflows);
+ * GDISPH_ERR_NULL_POINTER if w is NULL.
+ *
+ * # Safety
+ *
+ * `w` must be NULL or point to writable storage for one float.
+ */
+int gdisph_kernel_quintic_spline_w_3d_f32(float r,
+                                          float h,
+                                          float *w);
+
+/**
+ * @brief ∂W/∂r of the quintic spline M6 kernel in 3D (float).
+ *
+ * ∂W/∂r = σ_3 / H^(3+1) · f′(r/H), H = 3 h, f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_3 = 9/(40π); 0 for r ≥ H.
+ *
+ * @param r the distance r ≥ 0.
+ * @param h the smoothing length h > 0.
+ * @param dw_dr where to write ∂W/∂r at fixed h.
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless r ≥ 0 and h > 0 are finite;
+ * GDISPH_ERR_OVERFLOW if the value is not finite; GDISPH_ERR_NULL_POINTER if dw_dr is NULL.
+ *
+ * # Safety
+ *
+ * `dw_dr` must be NULL or point to writable storage for one float.
+ */
+int gdisph_kernel_quintic_spline_dw_dr_3d_f32(float r,
+                                              float h,
+                                              float *dw_dr);
+
+/**
+ * @brief ∂W/∂h of the quintic spline M6 kernel in 3D (float).
+ *
+ * ∂W/∂h = −(3 W + r ∂W/∂r)/h at fixed r (the scaling identity of W = h^−3 F(r/h)),
+ * with W(r, h) = σ_3 / H^3 · f(r/H), H = 3 h, f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_3 = 9/(40π).
+ *
+ * @param r the distance r ≥ 0.
+ * @param h the smoothing length h > 0.
+ * @param dw_dh where to write ∂W/∂h at fixed r.
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless r ≥ 0 and h > 0 are finite;
+ * GDISPH_ERR_OVERFLOW if the value is not finite; GDISPH_ERR_NULL_POINTER if dw_dh is NULL.
+ *
+ * # Safety
+ *
+ * `dw_dh` must be NULL or point to writable storage for one float.
+ */
+int gdisph_kernel_quintic_spline_dw_dh_3d_f32(float r,
+                                              float h,
+                                              float *dw_dh);
+
+/**
+ * @brief W, ∂W/∂r and ∂W/∂h of the quintic spline M6 kernel in 3D together (float).
+ *
+ * W = σ_3 / H^3 · f(r/H), ∂W/∂r = σ_3 / H^(3+1) · f′(r/H),
+ * ∂W/∂h = −(3 W + r ∂W/∂r)/h, H = 3 h, f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_3 = 9/(40π).
+ *
+ * @param r the distance r ≥ 0.
+ * @param h the smoothing length h > 0.
+ * @param value where to write the three values.
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless r ≥ 0 and h > 0 are finite;
+ * GDISPH_ERR_OVERFLOW if a value is not finite; GDISPH_ERR_NULL_POINTER if value is NULL.
+ *
+ * # Safety
+ *
+ * `value` must be NULL or point to a writable gdisph_kernel_value_f32.
+ */
+int gdisph_kernel_quintic_spline_evaluate_3d_f32(float r,
+                                                 float h,
+                                                 struct gdisph_kernel_value_f32 *value);
+
+/**
+ * @brief W(r, h) of the quintic spline M6 kernel in 1D (double).
+ *
+ * W(r, h) = σ_1 / H^1 · f(r/H), H = 3 h, f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_1 = 1/40; W = 0 for r ≥ H.
+ *
+ * @param r the distance r ≥ 0.
+ * @param h the smoothing length h > 0.
+ * @param w where to write W(r, h).
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless r ≥ 0 and h > 0 are finite;
+ * GDISPH_ERR_OVERFLOW if W is not finite (h so small that H^−D overflows);
+ * GDISPH_ERR_NULL_POINTER if w is NULL.
+ *
+ * # Safety
+ *
+ * `w` must be NULL or point to writable storage for one double.
+ */
+int gdisph_kernel_quintic_spline_w_1d_f64(double r,
+                                          double h,
+                                          double *w);
+
+/**
+ * @brief ∂W/∂r of the quintic spline M6 kernel in 1D (double).
+ *
+ * ∂W/∂r = σ_1 / H^(1+1) · f′(r/H), H = 3 h, f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_1 = 1/40; 0 for r ≥ H.
+ *
+ * @param r the distance r ≥ 0.
+ * @param h the smoothing length h > 0.
+ * @param dw_dr where to write ∂W/∂r at fixed h.
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless r ≥ 0 and h > 0 are finite;
+ * GDISPH_ERR_OVERFLOW if the value is not finite; GDISPH_ERR_NULL_POINTER if dw_dr is NULL.
+ *
+ * # Safety
+ *
+ * `dw_dr` must be NULL or point to writable storage for one double.
+ */
+int gdisph_kernel_quintic_spline_dw_dr_1d_f64(double r,
+                                              double h,
+                                              double *dw_dr);
+
+/**
+ * @brief ∂W/∂h of the quintic spline M6 kernel in 1D (double).
+ *
+ * ∂W/∂h = −(1 W + r ∂W/∂r)/h at fixed r (the scaling identity of W = h^−1 F(r/h)),
+ * with W(r, h) = σ_1 / H^1 · f(r/H), H = 3 h, f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_1 = 1/40.
+ *
+ * @param r the distance r ≥ 0.
+ * @param h the smoothing length h > 0.
+ * @param dw_dh where to write ∂W/∂h at fixed r.
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless r ≥ 0 and h > 0 are finite;
+ * GDISPH_ERR_OVERFLOW if the value is not finite; GDISPH_ERR_NULL_POINTER if dw_dh is NULL.
+ *
+ * # Safety
+ *
+ * `dw_dh` must be NULL or point to writable storage for one double.
+ */
+int gdisph_kernel_quintic_spline_dw_dh_1d_f64(double r,
+                                              double h,
+                                              double *dw_dh);
+
+/**
+ * @brief W, ∂W/∂r and ∂W/∂h of the quintic spline M6 kernel in 1D together (double).
+ *
+ * W = σ_1 / H^1 · f(r/H), ∂W/∂r = σ_1 / H^(1+1) · f′(r/H),
+ * ∂W/∂h = −(1 W + r ∂W/∂r)/h, H = 3 h, f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_1 = 1/40.
+ *
+ * @param r the distance r ≥ 0.
+ * @param h the smoothing length h > 0.
+ * @param value where to write the three values.
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless r ≥ 0 and h > 0 are finite;
+ * GDISPH_ERR_OVERFLOW if a value is not finite; GDISPH_ERR_NULL_POINTER if value is NULL.
+ *
+ * # Safety
+ *
+ * `value` must be NULL or point to a writable gdisph_kernel_value_f64.
+ */
+int gdisph_kernel_quintic_spline_evaluate_1d_f64(double r,
+                                                 double h,
+                                                 struct gdisph_kernel_value_f64 *value);
+
+/**
+ * @brief W(r, h) of the quintic spline M6 kernel in 2D (double).
+ *
+ * W(r, h) = σ_2 / H^2 · f(r/H), H = 3 h, f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_2 = 63/(478π); W = 0 for r ≥ H.
+ *
+ * @param r the distance r ≥ 0.
+ * @param h the smoothing length h > 0.
+ * @param w where to write W(r, h).
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless r ≥ 0 and h > 0 are finite;
+ * GDISPH_ERR_OVERFLOW if W is not finite (h so small that H^−D overflows);
+ * GDISPH_ERR_NULL_POINTER if w is NULL.
+ *
+ * # Safety
+ *
+ * `w` must be NULL or point to writable storage for one double.
+ */
+int gdisph_kernel_quintic_spline_w_2d_f64(double r,
+                                          double h,
+                                          double *w);
+
+/**
+ * @brief ∂W/∂r of the quintic spline M6 kernel in 2D (double).
+ *
+ * ∂W/∂r = σ_2 / H^(2+1) · f′(r/H), H = 3 h, f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_2 = 63/(478π); 0 for r ≥ H.
+ *
+ * @param r the distance r ≥ 0.
+ * @param h the smoothing length h > 0.
+ * @param dw_dr where to write ∂W/∂r at fixed h.
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless r ≥ 0 and h > 0 are finite;
+ * GDISPH_ERR_OVERFLOW if the value is not finite; GDISPH_ERR_NULL_POINTER if dw_dr is NULL.
+ *
+ * # Safety
+ *
+ * `dw_dr` must be NULL or point to writable storage for one double.
+ */
+int gdisph_kernel_quintic_spline_dw_dr_2d_f64(double r,
+                                              double h,
+                                              double *dw_dr);
+
+/**
+ * @brief ∂W/∂h of the quintic spline M6 kernel in 2D (double).
+ *
+ * ∂W/∂h = −(2 W + r ∂W/∂r)/h at fixed r (the scaling identity of W = h^−2 F(r/h)),
+ * with W(r, h) = σ_2 / H^2 · f(r/H), H = 3 h, f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_2 = 63/(478π).
+ *
+ * @param r the distance r ≥ 0.
+ * @param h the smoothing length h > 0.
+ * @param dw_dh where to write ∂W/∂h at fixed r.
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless r ≥ 0 and h > 0 are finite;
+ * GDISPH_ERR_OVERFLOW if the value is not finite; GDISPH_ERR_NULL_POINTER if dw_dh is NULL.
+ *
+ * # Safety
+ *
+ * `dw_dh` must be NULL or point to writable storage for one double.
+ */
+int gdisph_kernel_quintic_spline_dw_dh_2d_f64(double r,
+                                              double h,
+                                              double *dw_dh);
+
+/**
+ * @brief W, ∂W/∂r and ∂W/∂h of the quintic spline M6 kernel in 2D together (double).
+ *
+ * W = σ_2 / H^2 · f(r/H), ∂W/∂r = σ_2 / H^(2+1) · f′(r/H),
+ * ∂W/∂h = −(2 W + r ∂W/∂r)/h, H = 3 h, f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_2 = 63/(478π).
+ *
+ * @param r the distance r ≥ 0.
+ * @param h the smoothing length h > 0.
+ * @param value where to write the three values.
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless r ≥ 0 and h > 0 are finite;
+ * GDISPH_ERR_OVERFLOW if a value is not finite; GDISPH_ERR_NULL_POINTER if value is NULL.
+ *
+ * # Safety
+ *
+ * `value` must be NULL or point to a writable gdisph_kernel_value_f64.
+ */
+int gdisph_kernel_quintic_spline_evaluate_2d_f64(double r,
+                                                 double h,
+                                                 struct gdisph_kernel_value_f64 *value);
+
+/**
+ * @brief W(r, h) of the quintic spline M6 kernel in 3D (double).
+ *
+ * W(r, h) = σ_3 / H^3 · f(r/H), H = 3 h, f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_3 = 9/(40π); W = 0 for r ≥ H.
+ *
+ * @param r the distance r ≥ 0.
+ * @param h the smoothing length h > 0.
+ * @param w where to write W(r, h).
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless r ≥ 0 and h > 0 are finite;
+ * GDISPH_ERR_OVERFLOW if W is not finite (h so small that H^−D overflows);
+ * GDISPH_ERR_NULL_POINTER if w is NULL.
+ *
+ * # Safety
+ *
+ * `w` must be NULL or point to writable storage for one double.
+ */
+int gdisph_kernel_quintic_spline_w_3d_f64(double r,
+                                          double h,
+                                          double *w);
+
+/**
+ * @brief ∂W/∂r of the quintic spline M6 kernel in 3D (double).
+ *
+ * ∂W/∂r = σ_3 / H^(3+1) · f′(r/H), H = 3 h, f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_3 = 9/(40π); 0 for r ≥ H.
+ *
+ * @param r the distance r ≥ 0.
+ * @param h the smoothing length h > 0.
+ * @param dw_dr where to write ∂W/∂r at fixed h.
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless r ≥ 0 and h > 0 are finite;
+ * GDISPH_ERR_OVERFLOW if the value is not finite; GDISPH_ERR_NULL_POINTER if dw_dr is NULL.
+ *
+ * # Safety
+ *
+ * `dw_dr` must be NULL or point to writable storage for one double.
+ */
+int gdisph_kernel_quintic_spline_dw_dr_3d_f64(double r,
+                                              double h,
+                                              double *dw_dr);
+
+/**
+ * @brief ∂W/∂h of the quintic spline M6 kernel in 3D (double).
+ *
+ * ∂W/∂h = −(3 W + r ∂W/∂r)/h at fixed r (the scaling identity of W = h^−3 F(r/h)),
+ * with W(r, h) = σ_3 / H^3 · f(r/H), H = 3 h, f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_3 = 9/(40π).
+ *
+ * @param r the distance r ≥ 0.
+ * @param h the smoothing length h > 0.
+ * @param dw_dh where to write ∂W/∂h at fixed r.
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless r ≥ 0 and h > 0 are finite;
+ * GDISPH_ERR_OVERFLOW if the value is not finite; GDISPH_ERR_NULL_POINTER if dw_dh is NULL.
+ *
+ * # Safety
+ *
+ * `dw_dh` must be NULL or point to writable storage for one double.
+ */
+int gdisph_kernel_quintic_spline_dw_dh_3d_f64(double r,
+                                              double h,
+                                              double *dw_dh);
+
+/**
+ * @brief W, ∂W/∂r and ∂W/∂h of the quintic spline M6 kernel in 3D together (double).
+ *
+ * W = σ_3 / H^3 · f(r/H), ∂W/∂r = σ_3 / H^(3+1) · f′(r/H),
+ * ∂W/∂h = −(3 W + r ∂W/∂r)/h, H = 3 h, f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_3 = 9/(40π).
+ *
+ * @param r the distance r ≥ 0.
+ * @param h the smoothing length h > 0.
+ * @param value where to write the three values.
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless r ≥ 0 and h > 0 are finite;
+ * GDISPH_ERR_OVERFLOW if a value is not finite; GDISPH_ERR_NULL_POINTER if value is NULL.
+ *
+ * # Safety
+ *
+ * `value` must be NULL or point to a writable gdisph_kernel_value_f64.
+ */
+int gdisph_kernel_quintic_spline_evaluate_3d_f64(double r,
+                                                 double h,
+                                                 struct gdisph_kernel_value_f64 *value);
+
+/**
+ * @brief The support radius of the quintic spline M6 kernel (float): H = 3 h.
+ *
+ * W(r, h) = 0 for r ≥ H in every dimension.
+ *
+ * @param h the smoothing length h > 0.
+ * @param radius where to write H.
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless h > 0 is finite; GDISPH_ERR_OVERFLOW
+ * if H overflows; GDISPH_ERR_NULL_POINTER if radius is NULL.
+ *
+ * # Safety
+ *
+ * `radius` must be NULL or point to writable storage for one float.
+ */
+int gdisph_kernel_quintic_spline_support_radius_f32(float h, float *radius);
+
+/**
+ * @brief The support radius of the quintic spline M6 kernel (double): H = 3 h.
+ *
+ * W(r, h) = 0 for r ≥ H in every dimension.
+ *
+ * @param h the smoothing length h > 0.
+ * @param radius where to write H.
+ * @return GDISPH_OK; GDISPH_ERR_INVALID_ARGUMENT unless h > 0 is finite; GDISPH_ERR_OVERFLOW
+ * if H overflows; GDISPH_ERR_NULL_POINTER if radius is NULL.
+ *
+ * # Safety
+ *
+ * `radius` must be NULL or point to writable storage for one double.
+ */
+int gdisph_kernel_quintic_spline_support_radius_f64(double h, double *radius);
 
 /**
  * @brief The star state of a Riemann problem by the exact solver (float).

@@ -61,6 +61,8 @@ pub const GDISPH_KERNEL_WENDLAND_C4: c_int = 2;
 pub const GDISPH_KERNEL_WENDLAND_C6: c_int = 3;
 /// The Gaussian truncated at r = 3h and renormalised (γ_K = 3).
 pub const GDISPH_KERNEL_GAUSSIAN: c_int = 4;
+/// The quintic spline M6 (γ_K = 3).
+pub const GDISPH_KERNEL_QUINTIC_SPLINE: c_int = 5;
 
 /// `GDISPH_SOLVER_*`: the exact solver (Toro 2009 ch. 4, default tolerance and cap).
 pub const GDISPH_SOLVER_EXACT: c_int = 0;
@@ -187,7 +189,8 @@ mod tests {
         assert_eq!(kernel_kind(GDISPH_KERNEL_WENDLAND_C4), Ok(KernelKind::WendlandC4));
         assert_eq!(kernel_kind(GDISPH_KERNEL_WENDLAND_C6), Ok(KernelKind::WendlandC6));
         assert_eq!(kernel_kind(GDISPH_KERNEL_GAUSSIAN), Ok(KernelKind::Gaussian));
-        assert_eq!(kernel_kind(5), Err(GDISPH_ERR_INVALID_ARGUMENT));
+        assert_eq!(kernel_kind(GDISPH_KERNEL_QUINTIC_SPLINE), Ok(KernelKind::QuinticSpline));
+        assert_eq!(kernel_kind(6), Err(GDISPH_ERR_INVALID_ARGUMENT));
         assert_eq!(kernel_kind(-1), Err(GDISPH_ERR_INVALID_ARGUMENT));
         let solvers = [
             (GDISPH_SOLVER_EXACT, SolverKind::Exact),

@@ -2,14 +2,17 @@
 //! `gdisph_kernel_<kernel>_support_radius_<T>`.
 //!
 //! Every kernel is W(r, h) = σ_D / H^D · f(r/H) with support radius H = γ_K h (γ_K = 2 for
-//! the compact kernels, 3 for the Gaussian), as in [`gdisph_kernel::kernels`].
+//! the cubic spline and the Wendland kernels, 3 for the quintic spline and the Gaussian), as in
+//! [`gdisph_kernel::kernels`].
 
 use crate::error::{GDISPH_ERR_INVALID_ARGUMENT, GDISPH_ERR_OVERFLOW};
 use crate::ffi::{check_mut, guard, write};
 use crate::types::{gdisph_kernel_value_f32, gdisph_kernel_value_f64};
 use core::ffi::c_int;
 use gdisph_kernel::Real;
-use gdisph_kernel::kernels::{CubicSpline, Gaussian, Kernel, KernelValue, WendlandC2, WendlandC4, WendlandC6};
+use gdisph_kernel::kernels::{
+    CubicSpline, Gaussian, Kernel, KernelValue, QuinticSpline, WendlandC2, WendlandC4, WendlandC6,
+};
 
 /// An error unless r ≥ 0 and h > 0 are finite.
 #[inline(always)]
@@ -249,5 +252,16 @@ kernel!(
         "f(q) = e^(−9q²) − e^(−9), σ_1 = 3/∫_{|s|<3}(e^(−s²) − e^(−9)) ds = 1.693313554",
         "f(q) = e^(−9q²) − e^(−9), σ_2 = 3²/∫_{|s|<3}(e^(−s²) − e^(−9)) d²s = 2.868328775",
         "f(q) = e^(−9q²) − e^(−9), σ_3 = 3³/∫_{|s|<3}(e^(−s²) − e^(−9)) d³s = 4.863181197"
+    ]
+);
+kernel!(
+    quintic_spline,
+    QuinticSpline,
+    "quintic spline M6",
+    "3",
+    [
+        "f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_1 = 1/40",
+        "f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_2 = 63/(478π)",
+        "f(q) = 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive, σ_3 = 9/(40π)"
     ]
 );

@@ -84,7 +84,7 @@ macro_rules! float_types {
                 pub mass: $t,
                 /// Specific internal energy u_i.
                 pub u: $t,
-                /// Smoothing length h_i (support radius H = γ_K h_i; γ_K = 2, or 3 for the Gaussian).
+                /// Smoothing length h_i (support radius H = γ_K h_i; γ_K = 2, or 3 for the quintic spline and the Gaussian).
                 pub h: $t,
             }
 

@@ -8,7 +8,7 @@ use gdisph_capi::kernels::*;
 use gdisph_capi::riemann::*;
 use gdisph_capi::schemes::*;
 use gdisph_capi::types::*;
-use gdisph_kernel::kernels::{CubicSpline, Gaussian, Kernel, WendlandC2, WendlandC4, WendlandC6};
+use gdisph_kernel::kernels::{CubicSpline, Gaussian, Kernel, QuinticSpline, WendlandC2, WendlandC4, WendlandC6};
 use gdisph_kernel::riemann::{Anrs, Exact, Hll, Hllc, Pvrs, RiemannSolver, Side as RSide, State, Trrs, Tsrs, sample};
 use gdisph_kernel::schemes::{self as rs, DensitySum, Pair, Scheme};
 use gdisph_kernel::{IdealGas, Vector};
@@ -77,6 +77,7 @@ fn kernels_match_the_kernel_crate_bit_for_bit() {
     check_kernel_all!(wendland_c4, WendlandC4);
     check_kernel_all!(wendland_c6, WendlandC6);
     check_kernel_all!(gaussian, Gaussian);
+    check_kernel_all!(quintic_spline, QuinticSpline);
 }
 
 /// Problems: Toro's tests 1–5, a vacuum state, vacuum generation.
@@ -407,7 +408,7 @@ fn scheme_construction_validates_parameters() {
     };
     unsafe {
         assert_eq!(gdisph_gdisph_new_f64(&with(&|q| q.gamma = 1.0), &mut object), GDISPH_ERR_INVALID_GAMMA);
-        assert_eq!(gdisph_gdisph_new_f64(&with(&|q| q.kernel = 5), &mut object), GDISPH_ERR_INVALID_ARGUMENT);
+        assert_eq!(gdisph_gdisph_new_f64(&with(&|q| q.kernel = 6), &mut object), GDISPH_ERR_INVALID_ARGUMENT);
         assert_eq!(gdisph_gdisph_new_f64(&with(&|q| q.solver = 9), &mut object), GDISPH_ERR_INVALID_ARGUMENT);
         assert_eq!(gdisph_gdisph_new_f64(&with(&|q| q.pressure_switch = 3), &mut object), GDISPH_ERR_INVALID_ARGUMENT);
         let modified = with(&|q| {

@@ -17,6 +17,7 @@
 //! | [`WendlandC2`] | 2 | (1−q)³(1+3q) in 1D, (1−q)⁴(1+4q) in 2D/3D |
 //! | [`WendlandC4`] | 2 | (1−q)⁵(1+5q+8q²) in 1D, (1−q)⁶(1+6q+35q²/3) in 2D/3D |
 //! | [`WendlandC6`] | 2 | (1−q)⁷(1+7q+19q²+21q³) in 1D, (1−q)⁸(1+8q+25q²+32q³) in 2D/3D |
+//! | [`QuinticSpline`] (M6) | 3 | 243(1 − q)⁵ − 6(2 − 3q)⁵ + 15(1 − 3q)⁵, each term where its base is positive |
 //! | [`Gaussian`] | 3 | e^{−9q²} − e^{−9} (i.e. e^{−(r/h)²} cut at r = 3h) |
 //!
 //! γ_K = 2 is Monaghan's and Phantom's convention (the cubic spline's classic h, with support
@@ -51,10 +52,12 @@ pub mod table;
 
 mod cubic_spline;
 mod gaussian;
+mod quintic_spline;
 mod wendland;
 
 pub use cubic_spline::CubicSpline;
 pub use gaussian::{GAUSSIAN_TRUNCATION, Gaussian};
+pub use quintic_spline::QuinticSpline;
 pub use wendland::{WendlandC2, WendlandC4, WendlandC6};
 
 use crate::{Real, Vector};
@@ -100,7 +103,14 @@ pub trait Kernel<T: Real, const D: usize>: Copy + Default + Send + Sync + fmt::D
     fn w_dw_dr(&self, r: T, h: T) -> (T, T) {
         let support = self.support_factor() * h;
         let inv_h_support = support.recip();
-        let norm = self.sigma() * inv_h_support.powi(D as i32);
+        // H^{−D} by repeated multiplication rather than `powi`, which the compiler may fold
+        // to a differently rounded constant where h is known, so that a kernel gives the same
+        // bits however it is called (a test compares `AnyKernel` with the concrete kernels).
+        let mut inv_h_d = inv_h_support;
+        for _ in 1..D {
+            inv_h_d *= inv_h_support;
+        }
+        let norm = self.sigma() * inv_h_d;
         // r·(1/H) can round to just below 1 at r = H, where f must vanish: the support is
         // decided on r and H themselves (a select, not a branch).
         let q = if r >= support { T::one() } else { r * inv_h_support };
@@ -172,6 +182,8 @@ crate::registry! {
         WendlandC6 = "wendland-c6" => WendlandC6,
         /// [`Gaussian`].
         Gaussian = "gaussian" => Gaussian,
+        /// [`QuinticSpline`].
+        QuinticSpline = "quintic-spline" => QuinticSpline,
     }
     /// A kernel chosen at run time: every method matches on the variant and calls the
     /// concrete kernel, inlined. The match is on a loop-invariant value, so in a neighbour
@@ -246,6 +258,7 @@ impl From<KernelKind> for AnyKernel {
             KernelKind::WendlandC4 => AnyKernel::WendlandC4(WendlandC4),
             KernelKind::WendlandC6 => AnyKernel::WendlandC6(WendlandC6),
             KernelKind::Gaussian => AnyKernel::Gaussian(Gaussian),
+            KernelKind::QuinticSpline => AnyKernel::QuinticSpline(QuinticSpline),
         }
     }
 }

@@ -17,9 +17,9 @@ fn omega<T: Real, const D: usize>() -> T {
     }
 }
 
-/// ∫ W dV = ω_D ∫_0^H W(r) r^{D−1} dr by composite Gauss–Legendre on `cells` equal cells (an
-/// even count, so the cubic spline's break at q = ½ is a cell edge and the rule is exact for
-/// the polynomial kernels).
+/// ∫ W dV = ω_D ∫_0^H W(r) r^{D−1} dr by composite Gauss–Legendre on `cells` equal cells (a
+/// multiple of 6, so the breaks of the cubic spline at q = ½ and of the quintic at ⅓ and ⅔ are
+/// cell edges and the rule is exact for the polynomial kernels).
 fn integral<T: Real, const D: usize, K: Kernel<T, D>>(k: K, h: T, cells: usize) -> T {
     let support = k.support_radius(h);
     let width = support / T::from_count(cells);
@@ -54,7 +54,7 @@ impl<T: Real, const D: usize> KernelVisitor<T, D> for Normalised {
     type Output = ();
     fn visit<K: Kernel<T, D>>(self, k: K) {
         for h in [0.05, 1.0, 7.5] {
-            let total = integral::<T, D, K>(k, T::lit(h), 64).as_f64();
+            let total = integral::<T, D, K>(k, T::lit(h), 96).as_f64();
             assert!((total - 1.0).abs() < self.tol, "{} D={D} {}: ∫W dV = {total} (h = {h})", K::NAME, T::NAME);
         }
     }
@@ -146,7 +146,8 @@ impl<T: Real, const D: usize> KernelVisitor<T, D> for CompactAndMonotone {
             previous = w;
         }
         assert!(previous < T::lit(1e-3) * w0, "{} D={D}: W jumps at the edge of the support", K::NAME);
-        assert_eq!(k.support_factor(), T::lit(if K::NAME == "gaussian" { 3.0 } else { 2.0 }));
+        let three = matches!(K::NAME, "gaussian" | "quintic-spline");
+        assert_eq!(k.support_factor(), T::lit(if three { 3.0 } else { 2.0 }));
         // The gradient points along r_ij with magnitude |∂W/∂r|, and vanishes at r = 0.
         let r_ij = Vector::<T, D>::from_fn(|c| T::lit(0.1 * (c as f64 + 1.0)));
         let r = r_ij.norm();
@@ -218,14 +219,49 @@ fn single_precision_agrees_with_double() {
     for_every_kernel::<f64, 3, _>(SinglePrecisionAgrees);
 }
 
+/// Σ_j Δx W(x − j Δx, h) over a uniform 1D lattice, at `x` in units of Δx = 1: the density a
+/// lattice of unit-mass particles gives at x.
+fn lattice_sum<K: Kernel<f64, 1>>(k: K, h: f64, x: f64) -> f64 {
+    let reach = k.support_radius(h).ceil() as i64 + 1;
+    (-reach..=reach).map(|j| k.w((x - j as f64).abs(), h)).sum()
+}
+
+/// The B-splines are a partition of unity on their knots: with h = Δx the cubic (knots every h)
+/// and the quintic (knots every h) sum to exactly 1 at every point of a uniform lattice, not
+/// only on the particles (Schoenberg 1946). This fails for a wrong piece, coefficient or σ_1.
+#[test]
+fn b_splines_sum_to_one_on_their_knot_lattice() {
+    for x in [0.0, 0.1, 0.25, 0.5, 0.77] {
+        approx::assert_relative_eq!(lattice_sum(CubicSpline, 1.0, x), 1.0, max_relative = 1e-14);
+        approx::assert_relative_eq!(lattice_sum(QuinticSpline, 1.0, x), 1.0, max_relative = 1e-14);
+    }
+}
+
+/// What the quintic spline is for: on the particles of a uniform lattice (x = 0) its discrete
+/// density is within 2.2·10⁻⁴ of the continuum for every h/Δx from 0.9 to 2, where the cubic
+/// spline's error reaches 4.5·10⁻³ (at h/Δx ≈ 1.4; 1.8·10⁻³ at the driver's default 1.2).
+#[test]
+fn quintic_spline_has_the_smaller_lattice_bias() {
+    let (mut quintic, mut cubic) = (0.0_f64, 0.0_f64);
+    for k in 0..=110 {
+        let eta = 0.9 + k as f64 * 0.01;
+        quintic = quintic.max((lattice_sum(QuinticSpline, eta, 0.0) - 1.0).abs());
+        cubic = cubic.max((lattice_sum(CubicSpline, eta, 0.0) - 1.0).abs());
+    }
+    assert!(quintic < 2.2e-4 && cubic > 4.0e-3, "lattice bias: quintic {quintic:e}, cubic {cubic:e}");
+    approx::assert_relative_eq!(lattice_sum(CubicSpline, 1.2, 0.0) - 1.0, 1.8e-3, max_relative = 0.05);
+}
+
 #[test]
 fn names_round_trip() {
     for kind in KernelKind::ALL {
         assert_eq!(kind.name().parse::<KernelKind>(), Ok(kind));
-        assert_eq!(kind.support_factor::<f64>(), if kind == KernelKind::Gaussian { 3.0 } else { 2.0 });
+        let three = matches!(kind, KernelKind::Gaussian | KernelKind::QuinticSpline);
+        assert_eq!(kind.support_factor::<f64>(), if three { 3.0 } else { 2.0 });
     }
     let e = "quintic".parse::<KernelKind>().unwrap_err();
     assert_eq!((e.what, e.expected, e.given()), ("kernel", KernelKind::NAMES, "quintic"));
+    assert_eq!("quintic-spline".parse::<KernelKind>(), Ok(KernelKind::QuinticSpline));
     assert_eq!(<WendlandC4 as Kernel<f32, 2>>::NAME, "wendland-c4");
 }
 
