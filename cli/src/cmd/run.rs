@@ -47,9 +47,17 @@ pub struct SchemeArgs {
     /// The pair Riemann solver for GSPH and GDISPH.
     #[arg(long, value_parser = args::named::<SolverKind>, default_value_t = SchemeOptions::DEFAULT.solver)]
     pub solver: SolverKind,
-    /// Second-order (reconstructed, limited) Riemann states.
+    /// First-order Riemann states (the particles' own values) instead of the default
+    /// second-order, reconstructed and limited ones (GSPH, GDISPH).
+    #[arg(long, conflicts_with_all = ["second_order", "reach"])]
+    pub first_order: bool,
+    /// Second-order Riemann states (the default; kept so that older command lines still run).
     #[arg(long)]
     pub second_order: bool,
+    /// How far toward the pair midpoint the second-order states reach: 1 is the midpoint, the
+    /// default keeps part of the first-order dissipation (docs/results.md, "Defaults").
+    #[arg(long, value_parser = args::positive, default_value_t = SchemeOptions::DEFAULT.reach)]
+    pub reach: f64,
     /// α_AV of the artificial viscosity (SSPH, SSPH+AC, GDF, DISPH).
     #[arg(long, value_parser = args::non_negative, default_value_t = SchemeOptions::DEFAULT.alpha_av)]
     pub alpha_av: f64,
@@ -142,6 +150,9 @@ impl SchemeArgs {
         {
             return Err(CliError::input(format!("--beta {b:?} must lie in [0, 1]")));
         }
+        if self.reach > 1.0 {
+            return Err(CliError::input(format!("--reach {:?} must lie in (0, 1]", self.reach)));
+        }
         let dim = self.dim.unwrap_or(name.default_dim());
         let n = self.n.unwrap_or(name.default_n(dim));
         Ok(RunSpec {
@@ -153,7 +164,8 @@ impl SchemeArgs {
                 balsara_viscosity: self.balsara,
                 alpha_u: self.alpha_u,
                 solver: self.solver,
-                second_order: self.second_order,
+                second_order: !self.first_order,
+                reach: self.reach,
                 beta: self.beta,
             },
             kernel: self.kernel.unwrap_or(RunSpec::default_kernel(self.scheme)),

@@ -107,6 +107,7 @@ impl RunSpec {
             ("alpha_av", self.options.alpha_av),
             ("beta_av", self.options.beta_av),
             ("alpha_u", self.options.alpha_u),
+            ("reach", self.options.reach),
         ] {
             m.insert(k.into(), MetaValue::F64(v));
         }

@@ -120,17 +120,18 @@ mod tests {
     #[test]
     fn uniform_lattice_gives_eta_times_spacing() {
         // A 1D lattice of spacing 0.1 and unit-density masses: h ≈ η·0.1 (the SPH density of a
-        // lattice is the continuum density to within a fraction of a percent at η = 1.2).
+        // lattice is the continuum density to within a fraction of a percent for η in [1, 1.2]).
         let dx = 0.1_f64;
         let candidates: Vec<(f64, f64)> = (-20..=20).map(|k| (dx, (k as f64 * dx).abs())).collect();
         let sl = SmoothingLength::default();
+        let eta = sl.eta;
         match sl.solve::<f64, 1, _>(&CubicSpline, dx, 0.05, &candidates, 2.0) {
             Solved::Converged { h, iterations } => {
-                assert!((h / (1.2 * dx) - 1.0).abs() < 2e-3, "h = {h}");
+                assert!((h / (eta * dx) - 1.0).abs() < 2e-3, "h = {h}");
                 assert!(iterations < 20);
                 // The solution satisfies the condition it solves.
                 let rho: f64 = candidates.iter().map(|&(m, r)| m * Kernel::<f64, 1>::w(&CubicSpline, r, h)).sum();
-                assert!((rho * h - dx * 1.2).abs() < 1e-6 * dx);
+                assert!((rho * h - dx * eta).abs() < 1e-6 * dx);
             }
             other => panic!("{other:?}"),
         }

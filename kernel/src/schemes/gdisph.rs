@@ -78,7 +78,7 @@ impl<T: Real, const D: usize, S: RiemannSolver<T>> Scheme<T, D> for Gdisph<T, S>
     }
 
     fn needs_gradients(&self) -> bool {
-        self.reconstruction == Reconstruction::SecondOrder
+        self.reconstruction.is_second_order()
     }
 
     #[inline(always)]

@@ -7,15 +7,40 @@ use crate::riemann::{RiemannError, RiemannSolver, State};
 use crate::{IdealGas, Real, Vector};
 
 /// How the left and right states of a pair's Riemann problem are formed.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub enum Reconstruction {
     /// The particles' own ρ, v·e, P (first order in space).
     #[default]
     FirstOrder,
-    /// Each particle's values extrapolated to the pair midpoint along e with its gradients,
-    /// limited by minmod of the differences on either side of it ([`limited_states`]), so that
-    /// the states stay between each particle's value and the pair mean (monotone and positive).
-    SecondOrder,
+    /// Each particle's values extrapolated along e with its gradients a fraction `reach` of the
+    /// way to the pair midpoint (1: the midpoint, Inutsuka 2002's states), limited by minmod of
+    /// the differences on either side of it ([`limited_states`]), so that the states stay
+    /// between each particle's value and the pair mean (monotone and positive).
+    SecondOrder {
+        /// The fraction of the half-distance the states are extrapolated, in (0, 1].
+        reach: f64,
+    },
+}
+
+impl Reconstruction {
+    /// The reach of the default second-order states, by measurement (docs/results.md,
+    /// "Defaults"): at the midpoint (1) the pairs keep no dissipation in smooth flow, and in SPH,
+    /// unlike on a grid, that dissipation is what damps the lattice's short acoustic waves: the
+    /// start-up pulse that an initial discontinuity sends ahead of a rarefaction (2.7 % in ρ on
+    /// SWIFT's Sod at t = 0.2, 1.7 % in SWIFT's own run) and the train of 4–6-spacing waves
+    /// ahead of it for η ≥ 1.05. A reach of 0.7 keeps 30 % of the first-order jump in every
+    /// pair: SWIFT's Sod 0.00246 against 0.00347 at the midpoint and 0.00411 first order (η
+    /// 1.1), the strong shock 0.041 (0.040, 0.086), and a fitted convergence order of 0.95
+    /// (0.88, 0.73).
+    pub const DEFAULT_REACH: f64 = 0.7;
+
+    /// Second-order states with the default reach.
+    pub const SECOND_ORDER: Reconstruction = Reconstruction::SecondOrder { reach: Self::DEFAULT_REACH };
+
+    /// Whether the states need the particles' gradients.
+    pub fn is_second_order(self) -> bool {
+        matches!(self, Reconstruction::SecondOrder { .. })
+    }
 }
 
 /// The gradients ∇ρ, ∇P and ∇v_k of one particle.
@@ -69,25 +94,25 @@ impl<T: Real, const D: usize> GradientSum<T, D> {
     }
 }
 
-/// The states of a pair at its midpoint from the particles' values f_i, f_j at distance r and
-/// their slopes s_i, s_j along the pair axis, limited as a TVD scheme limits a cell face on an
-/// unstructured grid (Darwish & Moukalled 2003; docs/equations.md §4.10): the slope of i is
+/// The states of a pair toward its midpoint from the particles' values f_i, f_j at distance r
+/// and their slopes s_i, s_j along the pair axis, limited as a TVD scheme limits a cell face on
+/// an unstructured grid (Darwish & Moukalled 2003; docs/equations.md §4.10): the slope of i is
 /// taken as the mean of the differences on either side of i, so that 2 s_i r − (f_j − f_i)
 /// is the difference on the far side of i from j, and the half-step to the midpoint is
-/// minmod of the two, halved:
+/// minmod of the two, halved, and taken a fraction κ = `reach` of the way:
 ///
-/// f_L = f_i + ½ minmod(2 s_i r − Δ, Δ), f_R = f_j − ½ minmod(2 s_j r − Δ, Δ), Δ = f_j − f_i.
+/// f_L = f_i + ½κ minmod(2 s_i r − Δ, Δ), f_R = f_j − ½κ minmod(2 s_j r − Δ, Δ), Δ = f_j − f_i.
 ///
-/// Monotone (each state lies between its particle's value and the pair mean, so the two never
-/// cross and no new extremum appears), exact for a linear profile whose slopes are exact, and
-/// first order across a jump between flat states (the far-side differences vanish there), where
-/// limiting the particle slope against the central one, minmod(s_i, Δ/r), still moved each state
-/// up to half-way to the mean.
+/// Monotone for κ ≤ 1 (each state lies between its particle's value and the pair mean, so the
+/// two never cross and no new extremum appears), exact at κ = 1 for a linear profile whose
+/// slopes are exact, and first order across a jump between flat states (the far-side
+/// differences vanish there), where limiting the particle slope against the central one,
+/// minmod(s_i, Δ/r), still moved each state up to half-way to the mean.
 #[inline(always)]
-pub fn limited_states<T: Real>(f_i: T, f_j: T, slope_i: T, slope_j: T, r: T) -> (T, T) {
+pub fn limited_states<T: Real>(f_i: T, f_j: T, slope_i: T, slope_j: T, r: T, reach: T) -> (T, T) {
     let d = f_j - f_i;
     let two_r = T::lit(2.0) * r;
-    let half = T::lit(0.5);
+    let half = T::lit(0.5) * reach;
     (f_i + half * minmod(two_r * slope_i - d, d), f_j - half * minmod(two_r * slope_j - d, d))
 }
 
@@ -115,8 +140,10 @@ pub fn pair_star_state<T: Real, const D: usize, S: RiemannSolver<T>>(
     let u_i = i.particle.velocity.dot(e);
     let u_j = j.particle.velocity.dot(e);
     let (left, right) = match (reconstruction, i.gradients, j.gradients) {
-        (Reconstruction::SecondOrder, Some(gi), Some(gj)) => {
-            let limited = |f_i: T, f_j: T, slope_i: T, slope_j: T| limited_states(f_i, f_j, slope_i, slope_j, pair.r);
+        (Reconstruction::SecondOrder { reach }, Some(gi), Some(gj)) => {
+            let reach = T::lit(reach);
+            let limited =
+                |f_i: T, f_j: T, slope_i: T, slope_j: T| limited_states(f_i, f_j, slope_i, slope_j, pair.r, reach);
             let axial = |g: &Gradients<T, D>| -> T {
                 let mut s = T::zero();
                 for k in 0..D {
@@ -149,7 +176,7 @@ mod tests {
 
     /// The limited states of every neighbouring pair of a 1D lattice with profile f (unit
     /// weights, spacing dx): slopes from the SPH gradient pass, as the driver computes them.
-    fn states(f: impl Fn(f64) -> f64) -> Vec<(f64, f64, f64, f64, f64)> {
+    fn states(f: impl Fn(f64) -> f64, reach: f64) -> Vec<(f64, f64, f64, f64, f64)> {
         let dx = 0.01;
         let n = 60;
         let x: Vec<f64> = (0..n).map(|k| k as f64 * dx).collect();
@@ -168,7 +195,7 @@ mod tests {
         };
         (10..n - 11)
             .map(|i| {
-                let (l, r) = limited_states(f(x[i]), f(x[i + 1]), slope(i), slope(i + 1), dx);
+                let (l, r) = limited_states(f(x[i]), f(x[i + 1]), slope(i), slope(i + 1), dx, reach);
                 (f(x[i]), f(x[i + 1]), l, r, f(x[i] + 0.5 * dx))
             })
             .collect()
@@ -180,7 +207,7 @@ mod tests {
 
     #[test]
     fn a_step_gets_no_new_extrema_and_states_do_not_cross() {
-        for (f_i, f_j, l, r, _) in states(|x| if x < 0.3 { 1.0 } else { 0.125 }) {
+        for (f_i, f_j, l, r, _) in states(|x| if x < 0.3 { 1.0 } else { 0.125 }, 1.0) {
             let mean = 0.5 * (f_i + f_j);
             assert!(between(l, f_i, mean) && between(r, mean, f_j), "{f_i} {f_j}: {l} {r}");
         }
@@ -191,7 +218,7 @@ mod tests {
         // The SPH slope of the particle next to the jump is nonzero (its kernel reaches across);
         // the difference on its far side is zero, so the pair across the jump keeps its own
         // values, as a TVD scheme keeps a cell next to a discontinuity first order.
-        for (f_i, f_j, l, r, _) in states(|x| if x < 0.3 { 1.0 } else { 0.125 }) {
+        for (f_i, f_j, l, r, _) in states(|x| if x < 0.3 { 1.0 } else { 0.125 }, 1.0) {
             assert_eq!((l, r), (f_i, f_j), "{f_i} {f_j}");
         }
     }
@@ -201,10 +228,27 @@ mod tests {
         // A linear ramp: the lattice gradient is exact to the kernel's normalisation error
         // (below 1 % at η = 1.2), so both states meet at the midpoint value within 1 % of the
         // jump, where the first-order states are 50 % of the jump away.
-        for (f_i, f_j, l, r, mid) in states(|x| 2.0 + 3.0 * x) {
+        for (f_i, f_j, l, r, mid) in states(|x| 2.0 + 3.0 * x, 1.0) {
             let jump = (f_j - f_i).abs();
             assert!((l - mid).abs() < 0.01 * jump && (r - mid).abs() < 0.01 * jump, "{l} {r} vs {mid}");
             assert!(between(l, f_i, f_j) && between(r, f_i, f_j));
+        }
+    }
+
+    #[test]
+    fn a_shorter_reach_keeps_that_fraction_of_the_first_order_jump() {
+        // On the ramp each state moves κ of the way from its particle's value to the midpoint
+        // (to the lattice gradient's 1 %), so the pair's states differ by (1 − κ) of the jump.
+        let reach = Reconstruction::DEFAULT_REACH;
+        for (f_i, f_j, l, r, mid) in states(|x| 2.0 + 3.0 * x, reach) {
+            let jump = f_j - f_i;
+            let (l_expected, r_expected) = (f_i + reach * (mid - f_i), f_j - reach * (f_j - mid));
+            assert!((l - l_expected).abs() < 0.01 * jump && (r - r_expected).abs() < 0.01 * jump, "{l} {r}");
+            approx::assert_relative_eq!(r - l, (1.0 - reach) * jump, max_relative = 0.02);
+        }
+        // And across a jump between flat states it stays first order, with no new extrema.
+        for (f_i, f_j, l, r, _) in states(|x| if x < 0.3 { 1.0 } else { 0.125 }, reach) {
+            assert_eq!((l, r), (f_i, f_j));
         }
     }
 

@@ -235,13 +235,17 @@ fn conservation_for_every_scheme<T: Real, const D: usize>(seed: u64) {
     check_conservation::<T, D, _, _>(Disph::new(g), k, seed + 4);
     check_conservation::<T, D, _, _>(Disph { gas: g, viscosity: balsara }, WendlandC2, seed + 5);
     for energy in [GsphEnergy::Case3, GsphEnergy::Case3_2] {
-        for reconstruction in [Reconstruction::FirstOrder, Reconstruction::SecondOrder] {
+        for reconstruction in
+            [Reconstruction::FirstOrder, Reconstruction::SECOND_ORDER, Reconstruction::SecondOrder { reach: 1.0 }]
+        {
             let s = Gsph { gas: g, solver: Linearised, energy, reconstruction };
             check_conservation::<T, D, _, _>(s, Gaussian, seed + 6);
         }
     }
     for switch in [PressureSwitch::Off, PressureSwitch::Balsara, PressureSwitch::Modified(T::lit(0.3))] {
-        for reconstruction in [Reconstruction::FirstOrder, Reconstruction::SecondOrder] {
+        for reconstruction in
+            [Reconstruction::FirstOrder, Reconstruction::SECOND_ORDER, Reconstruction::SecondOrder { reach: 1.0 }]
+        {
             let s = Gdisph { gas: g, solver: Linearised, switch, reconstruction };
             check_conservation::<T, D, _, _>(s, k, seed + 7);
         }
