@@ -8,7 +8,7 @@ use gdisph_driver::run::{Frame, Initial, Progress, RunError, RunSpec, Summary, r
 use gdisph_driver::{Defaults, RunConfig, SmoothingLength};
 use gdisph_kernel::kernels::KernelKind;
 use gdisph_kernel::riemann::SolverKind;
-use gdisph_kernel::schemes::{SchemeKind, SchemeOptions};
+use gdisph_kernel::schemes::{Reconstruction, SchemeKind, SchemeOptions};
 use gdisph_snapshot::WriteOptions;
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -56,7 +56,7 @@ pub struct SchemeArgs {
     pub second_order: bool,
     /// How far toward the pair midpoint the second-order states reach: 1 is the midpoint, the
     /// default keeps part of the first-order dissipation (docs/results.md, "Defaults").
-    #[arg(long, value_parser = args::positive, default_value_t = SchemeOptions::DEFAULT.reach)]
+    #[arg(long, value_parser = args::positive, default_value_t = Reconstruction::DEFAULT_REACH)]
     pub reach: f64,
     /// α_AV of the artificial viscosity (SSPH, SSPH+AC, GDF, DISPH).
     #[arg(long, value_parser = args::non_negative, default_value_t = SchemeOptions::DEFAULT.alpha_av)]
@@ -164,8 +164,11 @@ impl SchemeArgs {
                 balsara_viscosity: self.balsara,
                 alpha_u: self.alpha_u,
                 solver: self.solver,
-                second_order: !self.first_order,
-                reach: self.reach,
+                reconstruction: if self.first_order {
+                    Reconstruction::FirstOrder
+                } else {
+                    Reconstruction::SecondOrder { reach: self.reach }
+                },
                 beta: self.beta,
             },
             kernel: self.kernel.unwrap_or(RunSpec::default_kernel(self.scheme)),

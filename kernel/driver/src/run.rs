@@ -107,12 +107,15 @@ impl RunSpec {
             ("alpha_av", self.options.alpha_av),
             ("beta_av", self.options.beta_av),
             ("alpha_u", self.options.alpha_u),
-            ("reach", self.options.reach),
         ] {
             m.insert(k.into(), MetaValue::F64(v));
         }
         m.insert("balsara_viscosity".into(), MetaValue::I64(self.options.balsara_viscosity as i64));
-        m.insert("second_order".into(), MetaValue::I64(self.options.second_order as i64));
+        let reconstruction = self.options.reconstruction;
+        m.insert("second_order".into(), MetaValue::I64(reconstruction.is_second_order() as i64));
+        if let Some(reach) = reconstruction.reach() {
+            m.insert("reach".into(), MetaValue::F64(reach));
+        }
         if let Some(beta) = self.options.beta {
             m.insert("beta".into(), MetaValue::F64(beta));
         }

@@ -38,6 +38,11 @@ fn integral<T: Real, const D: usize, K: Kernel<T, D>>(k: K, h: T, cells: usize) 
     sum * omega::<T, D>()
 }
 
+/// γ_K = H/h as the module documentation's table gives it: 3 for the kernels with support 3h.
+fn expected_support_factor(name: &str) -> f64 {
+    if matches!(name, "gaussian" | "quintic-spline") { 3.0 } else { 2.0 }
+}
+
 /// Runs `check` for every kernel.
 fn for_every_kernel<T: Real, const D: usize, V: KernelVisitor<T, D> + Copy>(check: V) {
     for kind in KernelKind::ALL {
@@ -146,8 +151,7 @@ impl<T: Real, const D: usize> KernelVisitor<T, D> for CompactAndMonotone {
             previous = w;
         }
         assert!(previous < T::lit(1e-3) * w0, "{} D={D}: W jumps at the edge of the support", K::NAME);
-        let three = matches!(K::NAME, "gaussian" | "quintic-spline");
-        assert_eq!(k.support_factor(), T::lit(if three { 3.0 } else { 2.0 }));
+        assert_eq!(k.support_factor(), T::lit(expected_support_factor(K::NAME)));
         // The gradient points along r_ij with magnitude |∂W/∂r|, and vanishes at r = 0.
         let r_ij = Vector::<T, D>::from_fn(|c| T::lit(0.1 * (c as f64 + 1.0)));
         let r = r_ij.norm();
@@ -256,8 +260,7 @@ fn quintic_spline_has_the_smaller_lattice_bias() {
 fn names_round_trip() {
     for kind in KernelKind::ALL {
         assert_eq!(kind.name().parse::<KernelKind>(), Ok(kind));
-        let three = matches!(kind, KernelKind::Gaussian | KernelKind::QuinticSpline);
-        assert_eq!(kind.support_factor::<f64>(), if three { 3.0 } else { 2.0 });
+        assert_eq!(kind.support_factor::<f64>(), expected_support_factor(kind.name()));
     }
     let e = "quintic".parse::<KernelKind>().unwrap_err();
     assert_eq!((e.what, e.expected, e.given()), ("kernel", KernelKind::NAMES, "quintic"));

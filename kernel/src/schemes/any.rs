@@ -50,11 +50,7 @@ impl SchemeKind {
             balsara: options.balsara_viscosity,
         };
         let solver: AnySolver<T> = options.solver.solver();
-        let reconstruction = if options.second_order {
-            Reconstruction::SecondOrder { reach: options.reach }
-        } else {
-            Reconstruction::FirstOrder
-        };
+        let reconstruction = options.reconstruction;
         match self {
             SchemeKind::Ssph => AnyScheme::Ssph(Ssph { gas, viscosity }),
             SchemeKind::SsphAc => AnyScheme::SsphAc(SsphAc { gas, viscosity, alpha_u: T::lit(options.alpha_u) }),
@@ -90,11 +86,9 @@ pub struct SchemeOptions {
     pub alpha_u: f64,
     /// The pair Riemann solver (GSPH, GDISPH). Default [`SolverKind::Pvrs`] (see [`Gdisph`]).
     pub solver: SolverKind,
-    /// Second-order (reconstructed, limited) Riemann states (GSPH, GDISPH). Default on.
-    pub second_order: bool,
-    /// How far toward the pair midpoint the second-order states reach, in (0, 1]. Default
-    /// [`Reconstruction::DEFAULT_REACH`].
-    pub reach: f64,
+    /// The Riemann states of GSPH and GDISPH. Default [`Reconstruction::SECOND_ORDER`]: limited
+    /// second-order states with [`Reconstruction::DEFAULT_REACH`].
+    pub reconstruction: Reconstruction,
     /// β of the modified switch (Yuasa & Mori 2023 eq. 40) for `gdisph-balsara`; `None` is the plain
     /// Balsara switch (β = 1).
     pub beta: Option<f64>,
@@ -108,8 +102,7 @@ impl SchemeOptions {
         balsara_viscosity: false,
         alpha_u: 1.0,
         solver: SolverKind::Pvrs,
-        second_order: true,
-        reach: Reconstruction::DEFAULT_REACH,
+        reconstruction: Reconstruction::SECOND_ORDER,
         beta: None,
     };
 }

@@ -39,7 +39,15 @@ impl Reconstruction {
 
     /// Whether the states need the particles' gradients.
     pub fn is_second_order(self) -> bool {
-        matches!(self, Reconstruction::SecondOrder { .. })
+        self.reach().is_some()
+    }
+
+    /// The reach of second-order states; `None` for first order.
+    pub fn reach(self) -> Option<f64> {
+        match self {
+            Reconstruction::FirstOrder => None,
+            Reconstruction::SecondOrder { reach } => Some(reach),
+        }
     }
 }
 
