@@ -2,7 +2,7 @@
 
 use super::flux::Conserved;
 use super::star::{finish, from_estimate, special_case};
-use super::{Anrs, Flux, RiemannError, RiemannSolver, StarState, State, pvrs, sample, scale, tsrs};
+use super::{Anrs, Flux, RiemannError, RiemannSolver, StarState, State, sample, scale, tsrs};
 use crate::{IdealGas, Real};
 
 /// How an HLL-type solver estimates the fastest left- and right-going signal speeds S_L, S_R.
@@ -36,7 +36,22 @@ pub enum SpeedEstimate {
 /// S_L and S_R for states after [`special_case`] (not both cold, no vacuum), with S_L < S_R.
 #[inline(always)]
 pub(crate) fn wave_speeds<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>, est: SpeedEstimate) -> (T, T) {
-    let davis = || ((l.u() - l.c()).min(r.u() - r.c()), (l.u() + l.c()).max(r.u() + r.c()));
+    let (sl, sr, _, _) = wave_speeds_and_offsets(gas, l, r, est);
+    (sl, sr)
+}
+
+/// [`wave_speeds`] with the offsets S_L − u_L and S_R − u_R: for the pressure-based speeds
+/// −c_L q_L and c_R q_R themselves, which spares HLLC a subtraction on its critical path
+/// (its mass fluxes m_K = ρ_K (S_K − u_K)); for the others the differences of the speeds.
+#[inline(always)]
+pub(crate) fn wave_speeds_and_offsets<T: Real>(
+    gas: &IdealGas<T>,
+    l: &State<T>,
+    r: &State<T>,
+    est: SpeedEstimate,
+) -> (T, T, T, T) {
+    let with_offsets = |(sl, sr): (T, T)| (sl, sr, sl - l.u(), sr - r.u());
+    let davis = || with_offsets(davis_speeds(l, r));
     match est {
         SpeedEstimate::Davis => davis(),
         SpeedEstimate::Einfeldt => {
@@ -47,46 +62,115 @@ pub(crate) fn wave_speeds<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>
             let c2 = (wl * (l.c() * l.c()) + wr * (r.c() * r.c())) / w
                 + T::lit(0.5) * gas.g8 * ((wl / w) * (wr / w)) * (du * du);
             let c = c2.max(T::zero()).sqrt();
-            ((l.u() - l.c()).min(u - c), (r.u() + r.c()).max(u + c))
+            with_offsets(((l.u() - l.c()).min(u - c), (r.u() + r.c()).max(u + c)))
         }
         SpeedEstimate::PressureBased => {
             // Toro's adaptive choice (§9.5.1) without its TRRS branch, which cannot change
             // q_K: below p_min both q_K are 1 whatever the estimate.
-            let (p_pv, _) = pvrs::estimate(l, r);
-            let (p_min, p_max) = (l.p().min(r.p()), l.p().max(r.p()));
-            // Both estimates are computed and one is selected: which one applies is not
-            // predictable from problem to problem, and a mispredicted branch costs more than
-            // the two square roots and the division of TSRS.
-            let weak = p_pv < p_min || (p_max < T::lit(Anrs::Q_USER) * p_min && p_pv <= p_max);
-            let p_ts = tsrs_pressure(gas, l, r, tsrs::linearisation_pressure(p_pv, l, r));
-            let p = if weak { p_pv.max(T::zero()) } else { p_ts };
-            // c_K q_K = √((p̂ + G6 p_K)/(G5 ρ_K)) for p̂ > p_K, with 1/(G5 ρ_K) formed from the
-            // data alone, off the path from p̂ to the speeds (a multiplication there, not a
-            // division; both sides from one division, 1/(G5 ρ_L ρ_R), whose product is within
-            // the range in the problem's units); for p̂ ≤ p_K the same expression at p̂ = p_K is
-            // √((1 + G6) p_K/(G5 ρ_K)) = √(γ p_K/ρ_K) = c_K, so no branch is needed.
-            let e = (gas.g5 * (l.rho() * r.rho())).recip();
-            let (inv_l, inv_r) = (r.rho() * e, l.rho() * e);
-            let cq = |s: &State<T>, inv: T| ((p.max(s.p()) + gas.g6 * s.p()) * inv).sqrt();
-            let (sl, sr) = (l.u() - cq(l, inv_l), r.u() + cq(r, inv_r));
-            if sl < sr { (sl, sr) } else { davis() }
+            let p_pv = pvrs_pressure(l, r);
+            // By comparisons (no NaN fix-ups): the pressures are never NaN, and they tie only
+            // where they are equal numbers (two zeros are the cold special case).
+            let (p_min, p_max) = if l.p() < r.p() { (l.p(), r.p()) } else { (r.p(), l.p()) };
+            // p̂ is carried as a fraction n/d (the TSRS pressure is one, with d = a_L + a_R), so
+            // that the only division between p̂ and the speeds is the one each speed needs
+            // anyway, 1/(G5 ρ_K):
+            //
+            // c_K q_K = √((max(p̂, p_K) + G6 p_K)/(G5 ρ_K)) = √((max(n, p_K d) + G6 p_K d)/(G5 ρ_K d)),
+            //
+            // which for p̂ ≤ p_K is √((1 + G6) p_K/(G5 ρ_K)) = √(γ p_K/ρ_K) = c_K (so no branch)
+            // and holds for cold states.
+            //
+            // Whether p_PVRS < p_min is not predictable from problem to problem (a third of the
+            // benchmark ensemble), and a mispredicted branch costs more than the square root
+            // and the products of TSRS; a select between the estimates is turned back into
+            // that branch by the compiler (to skip TSRS). But below p_min any p̂ gives
+            // q_L = q_R = 1, so there the TSRS fraction capped at p_min serves as well. Only
+            // the weak jumps inside [p_min, p_max] (well under 1 % of the ensemble: a
+            // predictable branch) take p_PVRS itself.
+            let weak = p_max < T::lit(Anrs::Q_USER) * p_min && p_min <= p_pv && p_pv <= p_max;
+            // p₀ as `tsrs::linearisation_pressure` takes it, from the p_min at hand.
+            let p0 = p_pv.max(T::zero());
+            let p0 = if p0 > T::zero() || p_min > T::zero() {
+                p0
+            } else {
+                (T::lit(tsrs::COLD_LINEARISATION) * p_max).max(T::min_positive_value())
+            };
+            let (n, d) = tsrs_fraction(gas, l, r, p0);
+            // The fraction's products (p_K a_K, ρ_K d) reach the cube of the data's range, past
+            // f32's largest number for problems the quotient form answers: those take it.
+            let in_range = n.is_finite();
+            let n = n.max(T::zero());
+            let cap = if p_pv < p_min { p_min * d } else { T::infinity() };
+            let (n, d) = if weak { (p_pv, T::one()) } else { (n.min(cap), d) };
+            // The reciprocal 1/(G5 ρ_K d) is ready before the numerator (it needs d alone), so
+            // multiplying by it takes the division off the path to the square root; `max` as a
+            // comparison, since n is never NaN (no NaN fix-up on that path either).
+            let cq = |s: &State<T>| {
+                let pd = s.p() * d;
+                let x = if n > pd { n } else { pd };
+                ((x + gas.g6 * pd) * (gas.g5 * s.rho() * d).recip()).sqrt()
+            };
+            let (cq_l, cq_r) = (cq(l), cq(r));
+            if !(in_range && cq_l.is_finite() && cq_r.is_finite()) {
+                return with_offsets(pressure_based_in_quotients(gas, l, r).unwrap_or_else(|| davis_speeds(l, r)));
+            }
+            let (sl, sr) = (l.u() - cq_l, r.u() + cq_r);
+            if sl < sr { (sl, sr, -cq_l, cq_r) } else { davis() }
         }
     }
 }
 
-/// p* of TSRS (Toro 2009 eq. 9.42), p = (g_L p_L + g_R p_R − Δu)/(g_L + g_R) with g_K = 1/a_K,
-/// a_K = √((γ + 1)ρ_K/2) √(p₀ + G6 p_K), written with one division instead of three:
-/// p = p_L w_R + p_R w_L − Δu a_L a_R/(a_L + a_R), w_K = a_K/(a_L + a_R). Every term is a sum or
-/// product symmetric in the sides (mirror symmetry bit for bit), and a_L a_R/(a_L + a_R) ≤
-/// min(a_L, a_R), so Δu times it stays in range wherever g_K Δu does.
+/// The PVRS pressure (Toro 2009 eq. 9.20), p = ½(p_L + p_R) − ⅛ (u_R − u_L)(ρ_L + ρ_R)(c_L + c_R),
+/// with the factor ⅛ (ρ_L + ρ_R)(c_L + c_R) formed from the data alone, off the path from the
+/// velocity jump to the speeds.
 #[inline(always)]
-fn tsrs_pressure<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>, p0: T) -> T {
-    let a = |s: &State<T>| (s.rho() * super::star::half_gamma_plus_one(gas)).sqrt() * (p0 + gas.g6 * s.p()).sqrt();
+fn pvrs_pressure<T: Real>(l: &State<T>, r: &State<T>) -> T {
+    let z = T::lit(0.125) * ((l.rho() + r.rho()) * (l.c() + r.c()));
+    T::lit(0.5) * (l.p() + r.p()) - (r.u() - l.u()) * z
+}
+
+/// p* of TSRS (Toro 2009 eq. 9.42), p = (g_L p_L + g_R p_R − Δu)/(g_L + g_R) with g_K = 1/a_K,
+/// a_K = √((γ + 1)ρ_K/2 · (p₀ + G6 p_K)), as the fraction n/d with
+/// n = max(p_L a_R + p_R a_L − Δu a_L a_R, 0) and d = a_L + a_R > 0 (multiplying numerator and
+/// denominator by a_L a_R): no division at all. Every term is a sum or product symmetric in the
+/// sides (mirror symmetry bit for bit).
+#[inline(always)]
+fn tsrs_fraction<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>, p0: T) -> (T, T) {
+    let a = |s: &State<T>| ((s.rho() * super::star::half_gamma_plus_one(gas)) * (p0 + gas.g6 * s.p())).sqrt();
     let (a_l, a_r) = (a(l), a(r));
-    let d = (a_l + a_r).recip();
-    let (w_l, w_r) = (a_l * d, a_r * d);
-    let p = (l.p() * w_r + r.p() * w_l) - (r.u() - l.u()) * ((a_l * a_r) * d);
-    p.max(T::zero())
+    let n = (l.p() * a_r + r.p() * a_l) - (r.u() - l.u()) * (a_l * a_r);
+    (n, a_l + a_r)
+}
+
+/// Davis's speeds, S_L = min(u_L − c_L, u_R − c_R), S_R = max(u_L + c_L, u_R + c_R) (Davis 1988;
+/// Toro 2009 eq. 10.48).
+#[inline(always)]
+fn davis_speeds<T: Real>(l: &State<T>, r: &State<T>) -> (T, T) {
+    ((l.u() - l.c()).min(r.u() - r.c()), (l.u() + l.c()).max(r.u() + r.c()))
+}
+
+/// The pressure-based speeds (Toro 2009 §9.5.1, §10.5.2) in the quotient form, whose every
+/// intermediate stays within the square root of the data's range: the fallback of the fraction
+/// form where its products overflow. `None` where S_L < S_R fails.
+#[cold]
+#[inline(never)]
+fn pressure_based_in_quotients<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>) -> Option<(T, T)> {
+    let (p_pv, _) = super::pvrs::estimate(l, r);
+    let (p_min, p_max) = (l.p().min(r.p()), l.p().max(r.p()));
+    let weak = p_pv < p_min || (p_max < T::lit(Anrs::Q_USER) * p_min && p_pv <= p_max);
+    let p = if weak {
+        p_pv.max(T::zero())
+    } else {
+        // TSRS (Toro 2009 eq. 9.42) as p_L w_R + p_R w_L − Δu a_L a_R/(a_L + a_R), w_K = a_K/(a_L + a_R).
+        let p0 = tsrs::linearisation_pressure(p_pv, l, r);
+        let a = |s: &State<T>| (s.rho() * super::star::half_gamma_plus_one(gas)).sqrt() * (p0 + gas.g6 * s.p()).sqrt();
+        let (a_l, a_r) = (a(l), a(r));
+        let d = (a_l + a_r).recip();
+        ((l.p() * (a_r * d) + r.p() * (a_l * d)) - (r.u() - l.u()) * ((a_l * a_r) * d)).max(T::zero())
+    };
+    let cq = |s: &State<T>| ((p.max(s.p()) + gas.g6 * s.p()) / (gas.g5 * s.rho())).sqrt();
+    let (sl, sr) = (l.u() - cq(l), r.u() + cq(r));
+    (sl < sr).then_some((sl, sr))
 }
 
 /// The HLL solver (Harten, Lax & van Leer 1983; Toro 2009 §10.3): one intermediate state
@@ -207,5 +291,30 @@ impl Hll {
             }
         };
         f.checked()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::riemann::Side;
+
+    #[test]
+    fn pressure_based_speeds_hold_where_the_fraction_overflows_f32() {
+        // p_L a_R ≈ 1e28 · 1e14 is past f32's 3.4e38, though every quotient of the solve is in
+        // range: the fraction form must hand over to the quotient form, not answer ±∞.
+        let gas64 = IdealGas::new(5.0_f64 / 3.0).unwrap();
+        let l64 = State::new(&gas64, Side::Left, 1e-6, 0.0, 1e28).unwrap();
+        let r64 = State::new(&gas64, Side::Right, 1.0, 0.0, 1.0).unwrap();
+        let gas = IdealGas::new(5.0_f32 / 3.0).unwrap();
+        let l = State::new(&gas, Side::Left, 1e-6_f32, 0.0, 1e28).unwrap();
+        let r = State::new(&gas, Side::Right, 1.0_f32, 0.0, 1.0).unwrap();
+        let (n, _) = tsrs_fraction(&gas, &l, &r, 0.5e28);
+        assert!(!n.is_finite(), "the case no longer overflows the fraction ({n}); pick a larger p_L");
+        let (sl, sr) = wave_speeds(&gas, &l, &r, SpeedEstimate::PressureBased);
+        let (sl64, sr64) = wave_speeds(&gas64, &l64, &r64, SpeedEstimate::PressureBased);
+        for (a, b) in [(sl as f64, sl64), (sr as f64, sr64)] {
+            assert!(((a - b) / b).abs() < 1e-5, "{a} against {b}");
+        }
     }
 }

@@ -1,7 +1,7 @@
 //! The HLLC solver.
 
 use super::flux::Conserved;
-use super::hll::wave_speeds;
+use super::hll::wave_speeds_and_offsets;
 use super::star::{finish, from_estimate, special_case};
 use super::{Flux, RiemannError, RiemannSolver, SpeedEstimate, StarState, State, sample, scale};
 use crate::{IdealGas, Real};
@@ -64,9 +64,9 @@ struct Waves<T> {
 
 #[inline(always)]
 fn waves<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>, est: SpeedEstimate) -> Waves<T> {
-    let (sl, sr) = wave_speeds(gas, l, r, est);
-    let m_l = l.rho() * (sl - l.u());
-    let m_r = r.rho() * (sr - r.u());
+    let (sl, sr, dl, dr) = wave_speeds_and_offsets(gas, l, r, est);
+    let m_l = l.rho() * dl;
+    let m_r = r.rho() * dr;
     // m_L ≤ 0 < m_R or m_L < 0 ≤ m_R after the special cases, so the denominator is < 0.
     let d = (m_l - m_r).recip();
     let s_star = ((r.p() - l.p()) + (m_l * l.u() - m_r * r.u())) * d;
@@ -78,7 +78,11 @@ fn waves<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>, est: SpeedEstim
         let half = T::lit(0.5);
         return Waves { sl, sr, s_star: half * (sl + sr), p: half * (l.p() + r.p()), m_l, m_r };
     }
-    Waves { sl, sr, s_star: s_star.max(sl).min(sr), p, m_l, m_r }
+    // Clamped by comparisons: S* is not NaN here, and `max`/`min` would add NaN fix-ups to
+    // the end of the critical path.
+    let s_star = if s_star < sl { sl } else { s_star };
+    let s_star = if s_star > sr { sr } else { s_star };
+    Waves { sl, sr, s_star, p, m_l, m_r }
 }
 
 impl<T: Real> RiemannSolver<T> for Hllc {

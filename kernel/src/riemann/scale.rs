@@ -151,9 +151,20 @@ fn mean(a: i32, b: i32) -> i32 {
 fn native<T: Real>(l: &State<T>, r: &State<T>) -> bool {
     let hi = pow2::<T>(native_exp::<T>());
     let lo = pow2::<T>(-native_exp::<T>());
+    // The common case first, every density and pressure non-zero: the smallest of them and
+    // the largest of them and of the speeds against the bounds, two comparisons and one
+    // predictable branch (`min`/`max` as comparisons: the data are never NaN). A zero (a
+    // vacuum or a cold state) is rare, and testing for it on every solve costs a branch per
+    // quantity.
+    let min = |a: T, b: T| if a < b { a } else { b };
+    let max = |a: T, b: T| if a > b { a } else { b };
+    let smallest = min(min(l.rho(), r.rho()), min(l.p(), r.p()));
+    let largest = max(max(max(l.rho(), r.rho()), max(l.p(), r.p())), max(l.u().abs(), r.u().abs()));
+    if smallest >= lo && largest <= hi {
+        return true;
+    }
     let zero = T::zero();
     let ok = |x: T| x == zero || (x >= lo && x <= hi);
-    // Non-short-circuit `&`: six predictable compares, no branches.
     ok(l.rho()) & ok(r.rho()) & ok(l.p()) & ok(r.p()) & (l.u().abs() <= hi) & (r.u().abs() <= hi)
 }
 

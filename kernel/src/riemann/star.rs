@@ -71,6 +71,22 @@ pub(crate) fn half_gamma_plus_one<T: Real>(gas: &IdealGas<T>) -> T {
 /// (so c_L + c_R > 0) and u_R − u_L < 2(c_L + c_R)/(γ − 1), i.e. p* > 0.
 #[inline(always)]
 pub(crate) fn special_case<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>) -> Option<StarState<T>> {
+    // One predictable test inline (non-short-circuit `|`), the cases themselves out of line:
+    // their completions would otherwise be inlined into every solver's hot path, where they
+    // cost registers and spills on every solve.
+    let zero = T::zero();
+    let du = r.u() - l.u();
+    let critical = gas.g4 * (l.c() + r.c());
+    // A vacuum is a zero density, and two cold states are a zero sum of pressures (ρ, p ≥ 0).
+    let rho_min = if l.rho() < r.rho() { l.rho() } else { r.rho() };
+    let special = (rho_min == zero) | (l.p() + r.p() == zero) | (du >= critical);
+    if special { special_case_cold(gas, l, r) } else { None }
+}
+
+/// [`special_case`] once one of its conditions holds.
+#[cold]
+#[inline(never)]
+fn special_case_cold<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &State<T>) -> Option<StarState<T>> {
     let zero = T::zero();
     if l.is_vacuum() || r.is_vacuum() {
         return Some(vacuum_state(gas, l, r));
