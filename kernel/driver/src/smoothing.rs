@@ -93,6 +93,13 @@ impl SmoothingLength {
                 hi = h;
             }
             let newton = h - f / df;
+            // A Newton step within the tolerance is the answer, whether or not it leaves the open
+            // bracket: h is itself an end of the bracket, so a step that rounds to nothing (in
+            // f32, near the root, often) lands on that end, and bisecting from there would
+            // walk the whole bracket down again for nothing.
+            if df > T::zero() && (newton - h).abs() <= tol * h {
+                return Solved::Converged { h: newton, iterations: iteration };
+            }
             let mut next = if df > T::zero() && newton > lo && newton < hi { newton } else { T::nan() };
             if !next.is_finite() {
                 next = if hi.is_infinite() {
@@ -135,6 +142,43 @@ mod tests {
             }
             other => panic!("{other:?}"),
         }
+    }
+
+    #[test]
+    fn a_solve_started_at_its_own_root_stops_at_once_in_both_precisions() {
+        // A 3D lattice, perturbed so that the root is not a round number. Restarted from the
+        // h it converged to, the solve must accept at once: the Newton step there rounds to
+        // (almost) nothing, in f32 to exactly nothing, which once sent it bisecting.
+        fn check<T: Real>() {
+            let dx = 0.05;
+            let mut candidates = Vec::new();
+            for (a, b, c) in
+                (-4i32..=4).flat_map(|a| (-4i32..=4).flat_map(move |b| (-4i32..=4).map(move |c| (a, b, c))))
+            {
+                let wobble = 1.0 + 0.01 * ((a * 7 + b * 3 + c) as f64).sin();
+                let r = dx * wobble * ((a * a + b * b + c * c) as f64).sqrt();
+                candidates.push((T::lit(dx * dx * dx), T::lit(r)));
+            }
+            let sl = SmoothingLength::default();
+            let m = T::lit(dx * dx * dx);
+            let reach = T::lit(4.0 * dx);
+            let Solved::Converged { h, .. } =
+                sl.solve::<T, 3, _>(&CubicSpline, m, T::lit(0.8 * dx), &candidates, reach)
+            else {
+                panic!("no convergence from 0.8 dx");
+            };
+            for guess in [h, h * (T::one() + T::epsilon()), h * (T::one() - T::epsilon())] {
+                match sl.solve::<T, 3, _>(&CubicSpline, m, guess, &candidates, reach) {
+                    Solved::Converged { h: again, iterations } => {
+                        assert!(iterations <= 2, "{iterations} iterations from {guess:?}");
+                        assert!(((again - h) / h).abs().as_f64() <= 2.0 * sl.tolerance);
+                    }
+                    other => panic!("{other:?}"),
+                }
+            }
+        }
+        check::<f32>();
+        check::<f64>();
     }
 
     #[test]
