@@ -88,13 +88,7 @@ pub(crate) fn wave_speeds_and_offsets<T: Real>(
             // the weak jumps inside [p_min, p_max] (well under 1 % of the ensemble: a
             // predictable branch) take p_PVRS itself.
             let weak = p_max < T::lit(Anrs::Q_USER) * p_min && p_min <= p_pv && p_pv <= p_max;
-            // p₀ as `tsrs::linearisation_pressure` takes it, from the p_min at hand.
-            let p0 = p_pv.max(T::zero());
-            let p0 = if p0 > T::zero() || p_min > T::zero() {
-                p0
-            } else {
-                (T::lit(tsrs::COLD_LINEARISATION) * p_max).max(T::min_positive_value())
-            };
+            let p0 = tsrs::linearisation_pressure_between(p_pv, p_min, p_max);
             let (n, d) = tsrs_fraction(gas, l, r, p0);
             // The fraction's products (p_K a_K, ρ_K d) reach the cube of the data's range, past
             // f32's largest number for problems the quotient form answers: those take it.
@@ -158,16 +152,8 @@ fn pressure_based_in_quotients<T: Real>(gas: &IdealGas<T>, l: &State<T>, r: &Sta
     let (p_pv, _) = super::pvrs::estimate(l, r);
     let (p_min, p_max) = (l.p().min(r.p()), l.p().max(r.p()));
     let weak = p_pv < p_min || (p_max < T::lit(Anrs::Q_USER) * p_min && p_pv <= p_max);
-    let p = if weak {
-        p_pv.max(T::zero())
-    } else {
-        // TSRS (Toro 2009 eq. 9.42) as p_L w_R + p_R w_L − Δu a_L a_R/(a_L + a_R), w_K = a_K/(a_L + a_R).
-        let p0 = tsrs::linearisation_pressure(p_pv, l, r);
-        let a = |s: &State<T>| (s.rho() * super::star::half_gamma_plus_one(gas)).sqrt() * (p0 + gas.g6 * s.p()).sqrt();
-        let (a_l, a_r) = (a(l), a(r));
-        let d = (a_l + a_r).recip();
-        ((l.p() * (a_r * d) + r.p() * (a_l * d)) - (r.u() - l.u()) * ((a_l * a_r) * d)).max(T::zero())
-    };
+    let p =
+        if weak { p_pv.max(T::zero()) } else { tsrs::estimate(gas, l, r, tsrs::linearisation_pressure(p_pv, l, r)).0 };
     let cq = |s: &State<T>| ((p.max(s.p()) + gas.g6 * s.p()) / (gas.g5 * s.rho())).sqrt();
     let (sl, sr) = (l.u() - cq(l), r.u() + cq(r));
     (sl < sr).then_some((sl, sr))

@@ -42,11 +42,17 @@ pub struct Tsrs;
 /// smallest positive normal number), so that g_K = √(A_K/(p₀ + B_K)) stays finite.
 #[inline(always)]
 pub(crate) fn linearisation_pressure<T: Real>(p_pvrs: T, l: &State<T>, r: &State<T>) -> T {
+    linearisation_pressure_between(p_pvrs, l.p().min(r.p()), l.p().max(r.p()))
+}
+
+/// [`linearisation_pressure`] for a caller that has p_min = min(p_L, p_R) and p_max already.
+#[inline(always)]
+pub(crate) fn linearisation_pressure_between<T: Real>(p_pvrs: T, p_min: T, p_max: T) -> T {
     let p0 = p_pvrs.max(T::zero());
-    if p0 > T::zero() || l.p().min(r.p()) > T::zero() {
+    if p0 > T::zero() || p_min > T::zero() {
         p0
     } else {
-        (T::lit(COLD_LINEARISATION) * l.p().max(r.p())).max(T::min_positive_value())
+        (T::lit(COLD_LINEARISATION) * p_max).max(T::min_positive_value())
     }
 }
 
