@@ -218,7 +218,7 @@ pub fn write_frame(frame: &Frame, spec: &RunSpec, path: &Path, format: Format) -
 /// The one-line summary of a run.
 pub fn summary_line(spec: &RunSpec, s: &Summary) -> String {
     format!(
-        "{} {}D {} with {} ({}, {}): {} particles, {} steps (finest bin {}, {} wake-ups, {} grid builds), {:.2} s (density {:.2} and force {:.2} for {} updates and {} pairs, other {:.2}), {:.3e} particle-updates/s, energy error {:+.2e}{}, momentum error {:.1e}",
+        "{} {}D {} with {} ({}, {}): {} particles, {} steps (finest bin {}, {} wake-ups, {} grid builds), {:.2} s (density {:.2} and force {:.2} for {} updates{} and {} pairs, other {:.2}), {:.3e} particle-updates/s, energy error {:+.2e}{}, momentum error {:.1e}",
         spec.problem.name(),
         spec.dim,
         spec.precision.name(),
@@ -234,6 +234,11 @@ pub fn summary_line(spec: &RunSpec, s: &Summary) -> String {
         s.counters.seconds_density,
         s.counters.seconds_force,
         s.counters.particle_updates,
+        if s.counters.halo_updates > 0 {
+            format!(" (and {} halo refreshes)", s.counters.halo_updates)
+        } else {
+            String::new()
+        },
         s.counters.pair_evaluations,
         s.counters.seconds_other,
         s.counters.particle_updates as f64 / s.wall_seconds.max(1e-9),

@@ -233,9 +233,15 @@ pub fn report_json(report: &Report, label: &str, path: &Path) -> Value {
             "shock_density_misfit": estimate.map_or(Value::Null, |e| num(e.density_misfit)),
             "u_min_radius": num(u_min_radius),
         }),
-        Extras::PressureEquilibrium { max_pressure_deviation, l1_pressure_deviation, max_speed } => json!({
+        Extras::PressureEquilibrium {
+            max_pressure_deviation,
+            l1_pressure_deviation,
+            rms_pressure_deviation,
+            max_speed,
+        } => json!({
             "max_pressure_deviation": num(max_pressure_deviation),
             "l1_pressure_deviation": num(l1_pressure_deviation),
+            "rms_pressure_deviation": num(rms_pressure_deviation),
             "max_speed": num(max_speed),
         }),
         Extras::KelvinHelmholtz { mode_amplitude, wavelength, initial_amplitude, growth_time } => json!({
@@ -306,10 +312,15 @@ pub fn write_table(out: &mut dyn Write, report: &Report, label: &str, path: &Pat
                 shock_radius_error.map_or_else(|| "-".into(), |e| format!("{:+.2}%", 100.0 * e)),
             )?;
         }
-        Extras::PressureEquilibrium { max_pressure_deviation, l1_pressure_deviation, max_speed } => {
+        Extras::PressureEquilibrium {
+            max_pressure_deviation,
+            l1_pressure_deviation,
+            rms_pressure_deviation,
+            max_speed,
+        } => {
             writeln!(
                 out,
-                "max |p - p0|/p0 = {max_pressure_deviation:.3e}, mean {l1_pressure_deviation:.3e}; max |v| = {max_speed:.3e}"
+                "max |p - p0|/p0 = {max_pressure_deviation:.3e}, mean {l1_pressure_deviation:.3e}, rms {rms_pressure_deviation:.3e}; max |v| = {max_speed:.3e}"
             )?;
         }
         Extras::KelvinHelmholtz { mode_amplitude, wavelength, initial_amplitude, growth_time } => {

@@ -56,6 +56,8 @@ pub struct ErrorNorms {
     pub l1: f64,
     /// L∞ = max |f_i − f_exact,i|.
     pub linf: f64,
+    /// The root mean square, [(1/N) Σ (f_i − f_exact,i)²]^½.
+    pub rms: f64,
     /// max |f_exact,i|, the normalisation.
     pub max_exact: f64,
     /// L1 / max |f_exact|, or `None` when max |f_exact| = 0.
@@ -66,9 +68,8 @@ pub struct ErrorNorms {
 
 /// Norms from (value, exact) pairs, in particle order (indices in errors count from 0).
 pub fn error_norms_from_pairs(pairs: impl IntoIterator<Item = (f64, f64)>) -> Result<ErrorNorms, NormError> {
-    let (mut count, mut sum, mut linf, mut max_exact) = (0usize, 0.0f64, 0.0f64, 0.0f64);
-    // Kahan–Babuška (Neumaier) summation: N can be 10^7 and the mean must not drift.
-    let mut compensation = 0.0f64;
+    let (mut count, mut linf, mut max_exact) = (0usize, 0.0f64, 0.0f64);
+    let (mut sum, mut squares) = (CompensatedSum::default(), CompensatedSum::default());
     for (index, (value, exact)) in pairs.into_iter().enumerate() {
         if !value.is_finite() {
             return Err(NormError::NonFiniteValue { index, value });
@@ -77,9 +78,8 @@ pub fn error_norms_from_pairs(pairs: impl IntoIterator<Item = (f64, f64)>) -> Re
             return Err(NormError::NonFiniteExact { index, value: exact });
         }
         let e = (value - exact).abs();
-        let t = sum + e;
-        compensation += if sum.abs() >= e { (sum - t) + e } else { (e - t) + sum };
-        sum = t;
+        sum.add(e);
+        squares.add(e * e);
         linf = linf.max(e);
         max_exact = max_exact.max(exact.abs());
         count += 1;
@@ -87,9 +87,29 @@ pub fn error_norms_from_pairs(pairs: impl IntoIterator<Item = (f64, f64)>) -> Re
     if count == 0 {
         return Err(NormError::Empty);
     }
-    let l1 = (sum + compensation) / count as f64;
+    let l1 = sum.value() / count as f64;
+    let rms = (squares.value() / count as f64).sqrt();
     let normalise = |x: f64| if max_exact > 0.0 { Some(x / max_exact) } else { None };
-    Ok(ErrorNorms { count, l1, linf, max_exact, l1_normalised: normalise(l1), linf_normalised: normalise(linf) })
+    Ok(ErrorNorms { count, l1, linf, rms, max_exact, l1_normalised: normalise(l1), linf_normalised: normalise(linf) })
+}
+
+/// Kahan–Babuška (Neumaier) summation: N can be 10^7 and a mean must not drift.
+#[derive(Clone, Copy, Debug, Default)]
+struct CompensatedSum {
+    sum: f64,
+    compensation: f64,
+}
+
+impl CompensatedSum {
+    fn add(&mut self, x: f64) {
+        let t = self.sum + x;
+        self.compensation += if self.sum.abs() >= x.abs() { (self.sum - t) + x } else { (x - t) + self.sum };
+        self.sum = t;
+    }
+
+    fn value(&self) -> f64 {
+        self.sum + self.compensation
+    }
 }
 
 /// Norms of `values[i]` against `exact(&points[i])`: the exact solution is any closure of the
@@ -123,6 +143,8 @@ pub struct EquilibriumNorms {
     pub l1_pressure_deviation: f64,
     /// max |p_i − P0| / P0.
     pub max_pressure_deviation: f64,
+    /// The root mean square of (p_i − P0)/P0.
+    pub rms_pressure_deviation: f64,
 }
 
 /// The speed and pressure-deviation norms of particle velocities and pressures against the
@@ -152,6 +174,7 @@ pub fn equilibrium_norms<const D: usize>(
         max_speed: speed.linf,
         l1_pressure_deviation: pressure.l1,
         max_pressure_deviation: pressure.linf,
+        rms_pressure_deviation: pressure.rms,
     })
 }
 
@@ -160,6 +183,7 @@ mod tests {
     use super::*;
     use crate::exact::equilibrium::PressureEquilibrium;
     use crate::exact::sedov::{Sedov, SedovParams};
+    use approx::assert_relative_eq;
 
     #[test]
     fn exact_data_gives_zero_and_known_perturbation_gives_known_norm() {
@@ -213,6 +237,8 @@ mod tests {
         assert_eq!(n.max_speed, 1.0);
         assert!((n.max_pressure_deviation - 0.02).abs() < 1e-15);
         assert!((n.l1_pressure_deviation - 0.03 / 4.0).abs() < 1e-15);
+        // ((0.02² + 0.01²)/4)^½: the rms weighs the larger deviation more than the mean does.
+        assert_relative_eq!(n.rms_pressure_deviation, (5e-4_f64 / 4.0).sqrt(), max_relative = 1e-12);
         let exact = equilibrium_norms(&[[0.0; 2]; 3], &[p0; 3], p0).unwrap();
         assert_eq!((exact.l1_speed, exact.max_pressure_deviation), (0.0, 0.0));
     }

@@ -177,8 +177,12 @@ fn the_pressure_equilibrium_and_kelvin_helmholtz() {
         }
     }
     let r = validate(&noisy, &Problem::PressureEquilibrium(problem), &Options::default()).unwrap();
-    let Extras::PressureEquilibrium { max_pressure_deviation, max_speed, .. } = r.extras else { panic!() };
+    let Extras::PressureEquilibrium { max_pressure_deviation, rms_pressure_deviation, max_speed, .. } = r.extras else {
+        panic!()
+    };
     assert!((max_pressure_deviation - 0.01).abs() < 1e-14 && (max_speed - 0.01).abs() < 1e-15);
+    // One particle in four off by 1 %: an rms of 0.01/√4, against a mean of 0.01/4.
+    assert!((rms_pressure_deviation - 0.005).abs() < 1e-14, "{rms_pressure_deviation}");
     assert!((r.field(Quantity::V).unwrap().norms.l1 - 0.005).abs() < 1e-15);
     assert!((r.field(Quantity::P).unwrap().norms.l1 - 0.01 * 2.5 / 4.0).abs() < 1e-14);
     // The velocity threshold is a fraction of the largest sound speed (the exact v is 0).

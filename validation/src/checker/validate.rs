@@ -63,6 +63,8 @@ pub enum Extras {
         max_pressure_deviation: f64,
         /// (1/N) Σ |p_i − P0|/P0.
         l1_pressure_deviation: f64,
+        /// [(1/N) Σ ((p_i − P0)/P0)²]^½.
+        rms_pressure_deviation: f64,
         /// max |v_i|.
         max_speed: f64,
     },
@@ -350,6 +352,7 @@ fn pressure_equilibrium(
     let extras = Extras::PressureEquilibrium {
         max_pressure_deviation: eq.max_pressure_deviation,
         l1_pressure_deviation: eq.l1_pressure_deviation,
+        rms_pressure_deviation: eq.rms_pressure_deviation,
         max_speed: eq.max_speed,
     };
     Ok((fields, extras, idx.len(), "|v|"))

@@ -191,7 +191,7 @@ pub fn claims(problem: &str, entries: &[Entry]) -> Vec<Claim> {
             lower(
                 entries,
                 "DISPH and GDISPH keep P constant (SSPH develops a surface-tension gap)",
-                "max |p − P0|/P0",
+                "rms (p − P0)/P0",
                 &pressure_deviation,
                 &["disph", "gdisph"],
                 "ssph",

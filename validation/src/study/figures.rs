@@ -57,7 +57,8 @@ pub enum Figure {
     ShockTube(Option<PostShock>),
     /// Sedov: (r_numerical − r_s)/r_s, if the blast's radius was found.
     Sedov(Option<f64>),
-    /// Pressure equilibrium: max |p − P0|/P0.
+    /// Pressure equilibrium: the rms of (p − P0)/P0 (a whole-field figure: the max is one
+    /// particle at a corner of the square).
     PressureEquilibrium(f64),
     /// Kelvin–Helmholtz.
     KelvinHelmholtz(ModeGrowth),
@@ -69,7 +70,7 @@ impl Figure {
         match self {
             Figure::ShockTube(_) => "post-shock max |v-u*|/Δu",
             Figure::Sedov(_) => "shock-radius error",
-            Figure::PressureEquilibrium(_) => "max |p-P0|/P0",
+            Figure::PressureEquilibrium(_) => "rms (p-P0)/P0",
             Figure::KelvinHelmholtz(_) => "max M(t)/M(0)",
         }
     }
@@ -90,8 +91,8 @@ pub fn figure(outcome: &Outcome) -> Result<Figure, StudyError> {
     Ok(match (&outcome.spec.problem, outcome.report.extras) {
         (Problem::ShockTube(tube), _) => Figure::ShockTube(post_shock(&outcome.snapshot, tube)?),
         (Problem::Sedov(_), Extras::Sedov { shock_radius_error, .. }) => Figure::Sedov(shock_radius_error),
-        (Problem::PressureEquilibrium(_), Extras::PressureEquilibrium { max_pressure_deviation, .. }) => {
-            Figure::PressureEquilibrium(max_pressure_deviation)
+        (Problem::PressureEquilibrium(_), Extras::PressureEquilibrium { rms_pressure_deviation, .. }) => {
+            Figure::PressureEquilibrium(rms_pressure_deviation)
         }
         (Problem::KelvinHelmholtz(kh), _) => Figure::KelvinHelmholtz(mode_growth(outcome, kh)?),
         (p, e) => return Err(StudyError::Mismatch(format!("the checker's report of {p:?} has extras {e:?}"))),
