@@ -7,7 +7,12 @@
 //! the kicks, per second of wall time: N × steps for a global step), the pair evaluations per
 //! second, the time split (density, force, other) and the peak heap per particle (the most
 //! bytes the run held at once, counted by the binary's allocator, divided by n³; the output
-//! frames are not kept).
+//! frames are not kept), and the ratios a comparison asks for: the speed-up over one thread,
+//! f32's speed against f64's, and the cost per update against the smallest size's (O(N) work
+//! per step keeps it flat).
+//!
+//! The machines are shared and noisy: `--repeat K` runs every configuration K times, in turn
+//! (so that a change of load hits them all alike), and keeps each one's fastest run.
 
 use crate::cmd::run::summary_line;
 use crate::{CliError, args};
@@ -45,6 +50,9 @@ pub struct BenchRunArgs {
     /// One time step for all particles.
     #[arg(long)]
     pub global_dt: bool,
+    /// Runs of each configuration, taken in turn; the fastest is reported.
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..), default_value_t = 1)]
+    pub repeat: u32,
     /// Print one JSON array instead of a table.
     #[arg(long)]
     pub json: bool,
@@ -67,6 +75,12 @@ struct Row {
     seconds_other: f64,
     peak_bytes_per_particle: Option<f64>,
     energy_error: f64,
+    /// wall(1 thread)/wall, same size and precision.
+    speed_up: Option<f64>,
+    /// wall(f64)/wall(f32), same size and threads (on the f32 row).
+    f32_speed_ratio: Option<f64>,
+    /// ns/update over the smallest size's, same precision and threads.
+    cost_per_update_ratio: Option<f64>,
 }
 
 /// Runs `gdisph bench run`.
@@ -81,9 +95,14 @@ pub fn run(a: &BenchRunArgs, out: &mut dyn Write) -> Result<(), CliError> {
     };
     let mut sizes = a.sizes.clone();
     sizes.sort_unstable();
-    let mut rows = Vec::new();
-    for &n in &sizes {
-        for (&precision, &threads) in a.precision.iter().flat_map(|p| a.threads.iter().map(move |t| (p, t))) {
+    sizes.dedup();
+    let configs: Vec<(usize, args::Precision, usize)> = sizes
+        .iter()
+        .flat_map(|&n| a.precision.iter().flat_map(move |&p| a.threads.iter().map(move |&t| (n, p, t))))
+        .collect();
+    let mut best: Vec<Option<(gdisph_driver::run::Summary, Option<usize>)>> = configs.iter().map(|_| None).collect();
+    for _ in 0..a.repeat {
+        for (&(n, precision, threads), best) in configs.iter().zip(&mut best) {
             let mut spec = RunSpec::new(Problem::Sedov(Sedov::default()), scheme, 3, n);
             spec.kernel = kernel;
             spec.precision = precision;
@@ -92,10 +111,19 @@ pub fn run(a: &BenchRunArgs, out: &mut dyn Write) -> Result<(), CliError> {
             spec.config.global_dt = a.global_dt;
             let (summary, peak) = memory::measure(|| run_problem(&spec, |_| Ok(()), |_| {}));
             let summary = summary.map_err(crate::cmd::run::run_error)?;
-            let c = summary.counters;
             if !a.json {
                 writeln!(out, "{}", summary_line(&spec, &summary))?;
             }
+            if best.as_ref().is_none_or(|(b, _)| summary.wall_seconds < b.wall_seconds) {
+                *best = Some((summary, peak));
+            }
+        }
+    }
+    let mut rows = Vec::new();
+    for (&(n, precision, threads), best) in configs.iter().zip(best) {
+        let (summary, peak) = best.expect("every configuration ran at least once");
+        let c = summary.counters;
+        {
             rows.push(Row {
                 n,
                 particles: summary.particles,
@@ -112,21 +140,26 @@ pub fn run(a: &BenchRunArgs, out: &mut dyn Write) -> Result<(), CliError> {
                 seconds_other: c.seconds_other,
                 peak_bytes_per_particle: peak.map(|b| b as f64 / summary.particles as f64),
                 energy_error: summary.energy_error,
+                speed_up: None,
+                f32_speed_ratio: None,
+                cost_per_update_ratio: None,
             });
         }
     }
+    fill_ratios(&mut rows);
     if a.json {
         writeln!(out, "{}", serde_json::to_string(&rows).map_err(CliError::input)?)?;
     } else {
         writeln!(
             out,
-            "\n|   n³ | precision | threads | steps | updates | wall s | ns/update | pairs/s | density / force / other s | bytes/particle |"
+            "\n|   n³ | precision | threads | steps | updates | wall s | ns/update | pairs/s | density / force / other s | bytes/particle | speed-up | f64/f32 wall | ns/update ÷ smallest n³ |"
         )?;
-        writeln!(out, "|---|---|---|---|---|---|---|---|---|---|")?;
+        writeln!(out, "|---|---|---|---|---|---|---|---|---|---|---|---|---|")?;
+        let ratio = |x: Option<f64>| x.map_or("–".into(), |x| format!("{x:.2}"));
         for r in &rows {
             writeln!(
                 out,
-                "| {}³ | {} | {} | {} | {} | {:.2} | {:.0} | {:.3e} | {:.2} / {:.2} / {:.2} | {} |",
+                "| {}³ | {} | {} | {} | {} | {:.2} | {:.0} | {:.3e} | {:.2} / {:.2} / {:.2} | {} | {} | {} | {} |",
                 r.n,
                 r.precision,
                 r.threads,
@@ -138,9 +171,111 @@ pub fn run(a: &BenchRunArgs, out: &mut dyn Write) -> Result<(), CliError> {
                 r.seconds_density,
                 r.seconds_force,
                 r.seconds_other,
-                r.peak_bytes_per_particle.map_or("n/a".into(), |b| format!("{b:.0}"))
+                r.peak_bytes_per_particle.map_or("n/a".into(), |b| format!("{b:.0}")),
+                ratio(r.speed_up),
+                ratio(r.f32_speed_ratio),
+                ratio(r.cost_per_update_ratio),
             )?;
         }
     }
     Ok(())
+}
+
+/// The ratios between rows: each row against the 1-thread row of its size and precision, the
+/// f32 row against the f64 row of its size and threads, and each row's cost per update against
+/// the smallest size's of its precision and threads (where those rows exist).
+fn fill_ratios(rows: &mut [Row]) {
+    let find = |rows: &[Row], n: usize, precision: &str, threads: usize| {
+        rows.iter()
+            .find(|r| r.n == n && r.precision == precision && r.threads == threads)
+            .map(|r| (r.wall_seconds, r.ns_per_update))
+    };
+    let smallest = rows.iter().map(|r| r.n).min();
+    let ratios: Vec<_> = rows
+        .iter()
+        .map(|r| {
+            let speed_up = (r.threads != 1)
+                .then(|| find(rows, r.n, &r.precision, 1))
+                .flatten()
+                .map(|(one, _)| one / r.wall_seconds);
+            let f32_speed_ratio = (r.precision == "f32")
+                .then(|| find(rows, r.n, "f64", r.threads))
+                .flatten()
+                .map(|(f64_wall, _)| f64_wall / r.wall_seconds);
+            let cost = smallest
+                .filter(|&n0| n0 != r.n)
+                .and_then(|n0| find(rows, n0, &r.precision, r.threads))
+                .map(|(_, ns0)| r.ns_per_update / ns0);
+            (speed_up, f32_speed_ratio, cost)
+        })
+        .collect();
+    for (r, (speed_up, f32_speed_ratio, cost)) in rows.iter_mut().zip(ratios) {
+        r.speed_up = speed_up;
+        r.f32_speed_ratio = f32_speed_ratio;
+        r.cost_per_update_ratio = cost;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(n: usize, precision: &str, threads: usize, wall_seconds: f64, updates: u64) -> Row {
+        Row {
+            n,
+            particles: n * n * n,
+            precision: precision.into(),
+            threads,
+            steps: 1,
+            wall_seconds,
+            updates,
+            ns_per_update: wall_seconds * 1e9 / updates as f64,
+            particle_steps_per_second: 0.0,
+            pair_evaluations_per_second: 0.0,
+            seconds_density: 0.0,
+            seconds_force: 0.0,
+            seconds_other: 0.0,
+            peak_bytes_per_particle: None,
+            energy_error: 0.0,
+            speed_up: None,
+            f32_speed_ratio: None,
+            cost_per_update_ratio: None,
+        }
+    }
+
+    #[test]
+    fn each_ratio_takes_its_own_reference_row() {
+        let mut rows = vec![
+            row(16, "f32", 1, 8.0, 100),
+            row(16, "f64", 1, 10.0, 100),
+            row(16, "f64", 2, 5.5, 100),
+            row(32, "f64", 1, 130.0, 1000),
+            row(32, "f64", 2, 70.0, 1000),
+        ];
+        fill_ratios(&mut rows);
+        let close = |got: Option<f64>, want: Option<f64>| match (got, want) {
+            (Some(g), Some(w)) => approx::relative_eq!(g, w, max_relative = 1e-12),
+            (g, w) => g.is_none() && w.is_none(),
+        };
+        let want = [
+            (None, Some(10.0 / 8.0), None),
+            (None, None, None),
+            (Some(10.0 / 5.5), None, None),
+            // 130 ns against 100 ns per update; the 2-thread row against the 2-thread one.
+            (None, None, Some(1.3)),
+            (Some(130.0 / 70.0), None, Some(70.0 / 55.0)),
+        ];
+        for (r, w) in rows.iter().zip(want) {
+            assert!(
+                close(r.speed_up, w.0) && close(r.f32_speed_ratio, w.1) && close(r.cost_per_update_ratio, w.2),
+                "{}³ {} {} threads: {:?} {:?} {:?} against {w:?}",
+                r.n,
+                r.precision,
+                r.threads,
+                r.speed_up,
+                r.f32_speed_ratio,
+                r.cost_per_update_ratio
+            );
+        }
+    }
 }
