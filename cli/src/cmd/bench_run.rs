@@ -123,28 +123,26 @@ pub fn run(a: &BenchRunArgs, out: &mut dyn Write) -> Result<(), CliError> {
     for (&(n, precision, threads), best) in configs.iter().zip(best) {
         let (summary, peak) = best.expect("every configuration ran at least once");
         let c = summary.counters;
-        {
-            rows.push(Row {
-                n,
-                particles: summary.particles,
-                precision: precision.name().to_string(),
-                threads,
-                steps: c.steps,
-                wall_seconds: summary.wall_seconds,
-                updates: c.particle_updates,
-                ns_per_update: summary.wall_seconds * 1e9 / c.particle_updates.max(1) as f64,
-                particle_steps_per_second: c.particle_updates as f64 / summary.wall_seconds,
-                pair_evaluations_per_second: c.pair_evaluations as f64 / summary.wall_seconds,
-                seconds_density: c.seconds_density,
-                seconds_force: c.seconds_force,
-                seconds_other: c.seconds_other,
-                peak_bytes_per_particle: peak.map(|b| b as f64 / summary.particles as f64),
-                energy_error: summary.energy_error,
-                speed_up: None,
-                f32_speed_ratio: None,
-                cost_per_update_ratio: None,
-            });
-        }
+        rows.push(Row {
+            n,
+            particles: summary.particles,
+            precision: precision.name().to_string(),
+            threads,
+            steps: c.steps,
+            wall_seconds: summary.wall_seconds,
+            updates: c.particle_updates,
+            ns_per_update: summary.wall_seconds * 1e9 / c.particle_updates.max(1) as f64,
+            particle_steps_per_second: c.particle_updates as f64 / summary.wall_seconds,
+            pair_evaluations_per_second: c.pair_evaluations as f64 / summary.wall_seconds,
+            seconds_density: c.seconds_density,
+            seconds_force: c.seconds_force,
+            seconds_other: c.seconds_other,
+            peak_bytes_per_particle: peak.map(|b| b as f64 / summary.particles as f64),
+            energy_error: summary.energy_error,
+            speed_up: None,
+            f32_speed_ratio: None,
+            cost_per_update_ratio: None,
+        });
     }
     fill_ratios(&mut rows);
     if a.json {
