@@ -195,8 +195,8 @@ pub fn render(problem: &Problem, results: &Results) -> String {
             Problem::ShockTube(_) => {
                 vec!["ringing max |v-u*|/Δu", "ringing rms", "post-shock ρ error"]
             }
-            Problem::Sedov(_) => vec!["shock-radius error"],
-            Problem::PressureEquilibrium(_) => vec!["max |p-P0|/P0"],
+            // One column, named by the figure itself so that the header says what is measured.
+            Problem::Sedov(_) | Problem::PressureEquilibrium(_) => vec![entries[0].figure.name()],
             Problem::KelvinHelmholtz(_) => vec!["max M(t)/M(0)", "σ τ_KH (t ≤ τ_KH)", "velocity noise"],
         }
         .into_iter()
