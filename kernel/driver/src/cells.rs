@@ -9,6 +9,7 @@
 
 use crate::domain::Domain;
 use gdisph_kernel::{Real, Vector};
+use rayon::prelude::*;
 
 /// Particles (in cell order) sorted into a regular grid of cells.
 #[derive(Clone, Debug)]
@@ -57,7 +58,7 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
         }
         let mut grid = Self { domain: *domain, lo, inv_width, cells, start: Vec::new(), width };
         let total: usize = cells.iter().product();
-        let index: Vec<u32> = positions.iter().map(|x| grid.cell_of(*x) as u32).collect();
+        let index: Vec<u32> = positions.par_iter().map(|x| grid.cell_of(*x) as u32).collect();
         let mut start = vec![0u32; total + 1];
         for &c in &index {
             start[c as usize + 1] += 1;

@@ -56,8 +56,8 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
     pub fn build(domain: &Domain<T, D>, positions: &[Vector<T, D>], supports: &[T]) -> (Self, Vec<u32>) {
         let width = Self::width(domain, supports);
         let (grid, order) = CellGrid::build(domain, positions, width);
-        let built_at: Vec<Vector<T, D>> = order.iter().map(|&i| positions[i as usize]).collect();
-        let sorted_supports: Vec<T> = order.iter().map(|&i| supports[i as usize]).collect();
+        let built_at: Vec<Vector<T, D>> = order.par_iter().map(|&i| positions[i as usize]).collect();
+        let sorted_supports: Vec<T> = order.par_iter().map(|&i| supports[i as usize]).collect();
         let mut n = Self {
             grid,
             built_at,

@@ -164,7 +164,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
             // Everybody starts at once: spread the limiter a few rings out so that a fine
             // region starts wrapped in a smooth transition of bins.
             for _ in 0..4 {
-                bins = sim.limited(&all, &bins);
+                bins = sim.limited(&bins);
             }
         }
         sim.start_steps(&all, &sums, &bins)?;
@@ -316,13 +316,14 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
     }
 
     fn rebuild_grid(&mut self) {
-        for (x, w) in self.p.positions.iter_mut().zip(&mut self.p.work) {
-            *x = self.domain.wrap(*x);
+        let domain = &self.domain;
+        self.p.positions.par_iter_mut().zip(self.p.work.par_iter_mut()).for_each(|(x, w)| {
+            *x = domain.wrap(*x);
             w.position = *x;
-        }
+        });
         let (neighbours, order) = Neighbours::build(&self.domain, &self.p.positions, &self.supports);
         self.p.permute(&order);
-        self.supports = order.iter().map(|&i| self.supports[i as usize]).collect();
+        self.supports = order.par_iter().map(|&i| self.supports[i as usize]).collect();
         self.neighbours = neighbours;
         self.counters.grid_builds += 1;
     }
@@ -403,12 +404,44 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         Ok(bins)
     }
 
-    /// One ring of the limiter over everybody (the start of the run).
-    fn limited(&self, all: &[u32], bins: &[u8]) -> Vec<u8> {
-        all.par_iter()
-            .map(|&i| {
-                let mut finest = bins[i as usize];
-                self.neighbours.for_each_pair(&self.p.positions, &self.supports, i as usize, |j, _| {
+    /// One ring of the limiter over everybody (the start of the run): every particle is raised
+    /// to at least (its finest pair partner's bin − the allowed gap). Pairs are symmetric, so
+    /// the partners that can raise anybody push instead of everybody pulling: only particles
+    /// more than the gap finer than the coarsest bin walk their pairs (the blast's centre, a
+    /// few percent of a Sedov set-up; nobody in a uniform one), with the same result.
+    fn limited(&self, bins: &[u8]) -> Vec<u8> {
+        let gap = self.config.max_bin_gap;
+        let coarsest = bins.par_iter().copied().min().unwrap_or(0);
+        let proposals: Vec<(usize, u8)> = (0..bins.len())
+            .into_par_iter()
+            .filter(|&j| bins[j].saturating_sub(gap) > coarsest)
+            .flat_map_iter(|j| {
+                let want = bins[j] - gap;
+                let mut v = Vec::new();
+                self.neighbours.for_each_pair(&self.p.positions, &self.supports, j, |i, _| {
+                    if bins[i] < want {
+                        v.push((i, want));
+                    }
+                });
+                v
+            })
+            .collect();
+        let mut out = bins.to_vec();
+        for (i, want) in proposals {
+            out[i] = out[i].max(want);
+        }
+        out
+    }
+
+    /// [`limited`](Self::limited) as every particle pulling from its pairs, for the test that
+    /// the two agree.
+    #[cfg(test)]
+    fn limited_by_pulling(&self, bins: &[u8]) -> Vec<u8> {
+        (0..bins.len())
+            .into_par_iter()
+            .map(|i| {
+                let mut finest = bins[i];
+                self.neighbours.for_each_pair(&self.p.positions, &self.supports, i, |j, _| {
                     finest = finest.max(bins[j].saturating_sub(self.config.max_bin_gap));
                 });
                 finest
@@ -544,4 +577,49 @@ pub fn totals<T: Real, const D: usize>(particles: &[Particle<T, D>]) -> Totals<D
         t.internal += m * p.u.as_f64();
     }
     t
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::problems::{LatticeKind, Problem, Sedov};
+    use gdisph_kernel::kernels::CubicSpline;
+    use gdisph_kernel::riemann::Pvrs;
+    use gdisph_kernel::schemes::Gdisph;
+
+    #[test]
+    fn pushing_the_limiter_from_the_fine_particles_equals_everybody_pulling() {
+        let config = RunConfig::default();
+        let ic = Problem::Sedov(Sedov::default())
+            .initial_conditions::<f64, 3>(16, LatticeKind::EqualMass, config.smoothing.eta)
+            .unwrap();
+        let scheme = Gdisph::new(IdealGas::new(ic.gamma).unwrap(), Pvrs);
+        let sim = Simulation::new(CubicSpline, scheme, ic.domain, ic.particles, ic.ids, 0.0, 0.05, config).unwrap();
+        // A fine spot at the centre and a second, coarser one off it, in a coarse background.
+        let centre = Vector::<f64, 3>::zero();
+        let spot = Vector::<f64, 3>::new([0.25, -0.2, 0.1]);
+        let mut bins: Vec<u8> = sim
+            .p
+            .positions
+            .iter()
+            .map(|x| {
+                let (r, s) = ((*x - centre).norm(), (*x - spot).norm());
+                if r < 0.08 {
+                    20
+                } else if s < 0.05 {
+                    11
+                } else {
+                    3
+                }
+            })
+            .collect();
+        let before = bins.clone();
+        for _ in 0..4 {
+            let pushed = sim.limited(&bins);
+            assert_eq!(pushed, sim.limited_by_pulling(&bins));
+            bins = pushed;
+        }
+        // The rings did spread: the limiter raised some of the background.
+        assert!(bins.iter().zip(&before).filter(|(a, b)| a > b).count() > 100);
+    }
 }

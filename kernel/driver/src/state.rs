@@ -5,6 +5,7 @@
 use crate::timeline::Tick;
 use gdisph_kernel::schemes::{Derived, Gradients, Particle};
 use gdisph_kernel::{Real, Vector};
+use rayon::prelude::*;
 
 /// What the integrator carries for one particle over its current step [t0, t1]
 /// (docs/equations.md §7.2).
@@ -97,9 +98,9 @@ impl<T: Real, const D: usize> Particles<T, D> {
 
     /// Reorders every array so that the k-th particle is the `order[k]`-th one.
     pub fn permute(&mut self, order: &[u32]) {
-        fn apply<X: Copy>(v: &mut Vec<X>, order: &[u32]) {
+        fn apply<X: Copy + Send + Sync>(v: &mut Vec<X>, order: &[u32]) {
             if !v.is_empty() {
-                *v = order.iter().map(|&i| v[i as usize]).collect();
+                *v = order.par_iter().map(|&i| v[i as usize]).collect();
             }
         }
         apply(&mut self.positions, order);
