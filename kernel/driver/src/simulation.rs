@@ -40,7 +40,8 @@ pub struct Counters {
     /// Particle updates: active particles summed over events (each gets one density and one
     /// force pass), as SWIFT counts them.
     pub particle_updates: u64,
-    /// Pair force evaluations.
+    /// Pair terms summed over the active particles (a pair of two active particles is evaluated
+    /// once and counts once for each).
     pub pair_evaluations: u64,
     /// Density sums recomputed for inactive neighbours of active particles (DISPH-type
     /// schemes; see [`crate::density::refresh_pass`]).

@@ -142,6 +142,17 @@ impl<T: Real, const D: usize> Scheme<T, D> for AnyScheme<T> {
     ) -> Result<Force<T, D>, SchemeError> {
         dispatch_scheme!(self, |s| s.force(kernel, i, j, pair))
     }
+
+    #[inline(always)]
+    fn force_pair<K: Kernel<T, D>>(
+        &self,
+        kernel: &K,
+        i: &Side<'_, T, D>,
+        j: &Side<'_, T, D>,
+        pair: &Pair<T, D>,
+    ) -> Result<(Force<T, D>, Force<T, D>), SchemeError> {
+        dispatch_scheme!(self, |s| s.force_pair(kernel, i, j, pair))
+    }
 }
 
 #[cfg(test)]

@@ -5,7 +5,7 @@ use super::volume_element::{PairPressures, pair_force, switched_pressure};
 use super::{Force, Pair, Scheme, SchemeError, Side, Weight, approach_speed, signal_velocity};
 use crate::kernels::Kernel;
 use crate::riemann::RiemannSolver;
-use crate::{IdealGas, Real};
+use crate::{IdealGas, Real, Vector};
 
 /// Whether and how GDISPH mixes the Riemann pressure with the DISPH pressure.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
@@ -89,11 +89,72 @@ impl<T: Real, const D: usize, S: RiemannSolver<T>> Scheme<T, D> for Gdisph<T, S>
         j: &Side<'_, T, D>,
         pair: &Pair<T, D>,
     ) -> Result<Force<T, D>, SchemeError> {
+        Ok(self
+            .pair_terms(kernel, i, j, pair)?
+            .map_or_else(|v_sig| Force { v_sig, ..Force::default() }, |t| t.force_on_i(i, j)))
+    }
+
+    /// One Riemann solve and one pair of kernel gradients for both sides: p*_ij = p*_ji bit
+    /// for bit (every solver is mirror-exact, and the reversed pair negates e_ij and the
+    /// velocities along it exactly), ∇_j W_ji(h) = −∇_i W_ij(h), and the switch's pressures
+    /// swap sides.
+    #[inline(always)]
+    fn force_pair<K: Kernel<T, D>>(
+        &self,
+        kernel: &K,
+        i: &Side<'_, T, D>,
+        j: &Side<'_, T, D>,
+        pair: &Pair<T, D>,
+    ) -> Result<(Force<T, D>, Force<T, D>), SchemeError> {
+        Ok(match self.pair_terms(kernel, i, j, pair)? {
+            Err(v_sig) => (Force { v_sig, ..Force::default() }, Force { v_sig, ..Force::default() }),
+            Ok(t) => (t.force_on_i(i, j), t.reversed().force_on_i(j, i)),
+        })
+    }
+}
+
+/// What both sides of a GDISPH pair share: the signal velocity, the pressures each side's
+/// term carries and the two kernel gradients, as seen from i.
+#[derive(Clone, Copy)]
+struct PairTerms<T, const D: usize> {
+    v_sig: T,
+    pressures: PairPressures<T>,
+    grads: (Vector<T, D>, Vector<T, D>),
+}
+
+impl<T: Real, const D: usize> PairTerms<T, D> {
+    #[inline(always)]
+    fn force_on_i(&self, i: &Side<'_, T, D>, j: &Side<'_, T, D>) -> Force<T, D> {
+        let (dv_dt, du_dt) = pair_force(i, j, self.grads, self.pressures);
+        Force { dv_dt, du_dt, v_sig: self.v_sig }
+    }
+
+    /// The same terms seen from j.
+    #[inline(always)]
+    fn reversed(&self) -> Self {
+        Self {
+            v_sig: self.v_sig,
+            pressures: PairPressures { i: self.pressures.j, j: self.pressures.i },
+            grads: (-self.grads.1, -self.grads.0),
+        }
+    }
+}
+
+impl<T: Real, S: RiemannSolver<T>> Gdisph<T, S> {
+    /// The pair's shared terms, or `Err(v_sig)` for a particle paired with itself (r = 0).
+    #[inline(always)]
+    fn pair_terms<K: Kernel<T, D>, const D: usize>(
+        &self,
+        kernel: &K,
+        i: &Side<'_, T, D>,
+        j: &Side<'_, T, D>,
+        pair: &Pair<T, D>,
+    ) -> Result<Result<PairTerms<T, D>, T>, SchemeError> {
         let (di, dj) = (i.derived, j.derived);
         let w = approach_speed(i.particle, j.particle, pair);
         let v_sig = signal_velocity(di.sound_speed, dj.sound_speed, w);
         if pair.r == T::zero() {
-            return Ok(Force { v_sig, ..Force::default() });
+            return Ok(Err(v_sig));
         }
         let p_star = pair_star_state(&self.solver, &self.gas, self.reconstruction, i, j, pair)?.0;
         let pressures = match self.switch {
@@ -105,9 +166,7 @@ impl<T: Real, const D: usize, S: RiemannSolver<T>> Scheme<T, D> for Gdisph<T, S>
                 mixed(T::lit(0.5) * (modified(di.balsara) + modified(dj.balsara)), p_star, di.pressure, dj.pressure)
             }
         };
-        let grads = super::pair_gradients(kernel, i.particle.h, j.particle.h, pair);
-        let (dv_dt, du_dt) = pair_force(i, j, grads, pressures);
-        Ok(Force { dv_dt, du_dt, v_sig })
+        Ok(Ok(PairTerms { v_sig, pressures, grads: super::pair_gradients(kernel, i.particle.h, j.particle.h, pair) }))
     }
 }
 

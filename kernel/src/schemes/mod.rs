@@ -419,6 +419,22 @@ pub trait Scheme<T: Real, const D: usize>: Copy + Send + Sync + fmt::Debug {
         j: &Side<'_, T, D>,
         pair: &Pair<T, D>,
     ) -> Result<Force<T, D>, SchemeError>;
+
+    /// The pair's contributions to both particles: `(force(i, j, pair), force(j, i,
+    /// pair.reversed()))`. A driver that updates both particles of a pair calls this once
+    /// instead of the force twice; schemes whose two sides share their costly part (the pair's
+    /// Riemann solve, its kernel gradients) override it to compute that part once, with bit
+    /// for bit the two calls' answer (`schemes::tests` checks every scheme).
+    #[inline(always)]
+    fn force_pair<K: Kernel<T, D>>(
+        &self,
+        kernel: &K,
+        i: &Side<'_, T, D>,
+        j: &Side<'_, T, D>,
+        pair: &Pair<T, D>,
+    ) -> Result<(Force<T, D>, Force<T, D>), SchemeError> {
+        Ok((self.force(kernel, i, j, pair)?, self.force(kernel, j, i, &pair.reversed())?))
+    }
 }
 
 /// The density-pass finish shared by every scheme (see [`Scheme::finish_density`]), with the

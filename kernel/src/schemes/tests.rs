@@ -105,6 +105,7 @@ fn separation<T: Real, const D: usize>(a: &Particle<T, D>, b: &Particle<T, D>, p
 
 struct Passes<T, const D: usize> {
     derived: Vec<Derived<T>>,
+    gradients: Vec<Gradients<T, D>>,
     forces: Vec<Force<T, D>>,
     /// Σ_j |contribution| per particle, for round-off scales: (|dv|, |du|, |v·dv|).
     scales: Vec<(T, T, T)>,
@@ -173,7 +174,36 @@ fn run<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
         forces.push(acc);
         scales.push(scale);
     }
-    Passes { derived, forces, scales }
+    Passes { derived, gradients, forces, scales }
+}
+
+/// `force_pair` is bit for bit the force of each side computed on its own, for every pair of
+/// the set within reach (and a particle with itself).
+fn check_force_pair<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
+    scheme: &S,
+    kernel: &K,
+    particles: &[Particle<T, D>],
+    out: &Passes<T, D>,
+) {
+    let side = |k: usize| Side { particle: &particles[k], derived: &out.derived[k], gradients: out.gradients.get(k) };
+    let mut checked = 0;
+    for i in 0..particles.len() {
+        for j in i..particles.len() {
+            let pair = separation(&particles[i], &particles[j], None);
+            let reach = kernel.support_radius(particles[i].h).max(kernel.support_radius(particles[j].h));
+            if pair.r >= reach {
+                continue;
+            }
+            let both = scheme.force_pair(kernel, &side(i), &side(j), &pair).expect("force pair");
+            let alone = (
+                scheme.force(kernel, &side(i), &side(j), &pair).expect("force i"),
+                scheme.force(kernel, &side(j), &side(i), &pair.reversed()).expect("force j"),
+            );
+            assert_eq!(both, alone, "{} pair ({i}, {j})", S::NAME);
+            checked += 1;
+        }
+    }
+    assert!(checked > particles.len(), "{} pairs checked", checked);
 }
 
 /// Round-off allowance: each pair term is computed to a few ulp, and a sum of them can lose at
@@ -185,6 +215,7 @@ fn round_off<T: Real>() -> f64 {
 fn check_conservation<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(scheme: S, kernel: K, seed: u64) {
     let particles = random_particles::<T, D>(if D == 3 { 300 } else { 200 }, seed);
     let out = run(&scheme, &kernel, &particles, None, |_| {});
+    check_force_pair(&scheme, &kernel, &particles, &out);
     let mut momentum = Vector::<f64, D>::zero();
     let mut momentum_scale = 0.0;
     let mut energy = 0.0;
