@@ -40,10 +40,10 @@ pub fn side<T: Real, const D: usize>(p: &Particles<T, D>, k: usize, gradients: b
     }
 }
 
-/// The active particles handled at once: bounds the memory of the shares sent back
-/// (≈ 50 bytes per pair of two active particles) while leaving each chunk enough work for
-/// every thread.
-const CHUNK: usize = 1 << 15;
+/// The active particles handled at once per worker thread: bounds the memory of the shares
+/// sent back (≈ 50 bytes per pair of two active particles, ≈ 1 kB per active particle in 3D)
+/// to a few MB per thread while leaving each chunk enough work for every thread.
+const CHUNK_PER_THREAD: usize = 2048;
 
 /// Not an active particle, in the slot table.
 const INACTIVE: u32 = u32::MAX;
@@ -66,7 +66,7 @@ pub fn force_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
     }
     let mut sums = Vec::with_capacity(active.len());
     let mut received = vec![Force::<T, D>::default(); active.len()];
-    for chunk in active.chunks(CHUNK) {
+    for chunk in active.chunks(CHUNK_PER_THREAD * rayon::current_num_threads()) {
         type Own<T, const D: usize> = (ForceSum<T, D>, Vec<(u32, Force<T, D>)>);
         let own: Vec<Result<Own<T, D>, DriverError>> = chunk
             .par_iter()
