@@ -5,7 +5,7 @@
 use crate::error::DriverError;
 use crate::neighbours::Neighbours;
 use crate::smoothing::{SmoothingLength, Solved};
-use crate::state::Particles;
+use crate::state::{ActiveSlots, Particles};
 use gdisph_kernel::kernels::Kernel;
 use gdisph_kernel::schemes::{DensitySum, Derived, GradientSum, Gradients, Pair, Particle, Scheme, Weight};
 use gdisph_kernel::{Real, Vector};
@@ -43,7 +43,7 @@ pub struct HaloQuery<'a, T> {
     /// The current support radii H of every particle.
     pub supports: &'a [T],
     /// Which particles are active.
-    pub active: &'a [bool],
+    pub active: &'a ActiveSlots,
 }
 
 /// Solves h and the density sums of every particle in `active` from the current positions,
@@ -66,7 +66,7 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
     type Solved3<T> = (T, Derived<T>, Vec<u32>);
     let results: Vec<Result<Solved3<T>, DriverError>> = {
         let (work, positions, ids) = (&p.work, &p.positions, &p.ids);
-        let inactive = |q: &HaloQuery<'_, T>, j: usize| !q.active[j];
+        let inactive = |q: &HaloQuery<'_, T>, j: usize| !q.active.is_active(j);
         active
             .par_iter()
             .map_init(

@@ -11,7 +11,7 @@
 
 use crate::error::DriverError;
 use crate::neighbours::Neighbours;
-use crate::state::Particles;
+use crate::state::{ActiveSlots, Particles};
 use gdisph_kernel::Real;
 use gdisph_kernel::kernels::Kernel;
 use gdisph_kernel::schemes::{Force, Pair, Scheme, Side};
@@ -45,11 +45,8 @@ pub fn side<T: Real, const D: usize>(p: &Particles<T, D>, k: usize, gradients: b
 /// to a few MB per thread while leaving each chunk enough work for every thread.
 const CHUNK_PER_THREAD: usize = 2048;
 
-/// Not an active particle, in the slot table.
-const INACTIVE: u32 = u32::MAX;
-
 /// The summed pair forces on every particle of `active` (in increasing index order, as the
-/// event loop makes it), `supports` the current support radii.
+/// event loop makes it; `slots` its [`ActiveSlots`]), `supports` the current support radii.
 pub fn force_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
     kernel: &K,
     scheme: &S,
@@ -57,17 +54,14 @@ pub fn force_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
     p: &Particles<T, D>,
     supports: &[T],
     active: &[u32],
+    slots: &ActiveSlots,
 ) -> Result<Vec<ForceSum<T, D>>, DriverError> {
     debug_assert!(active.windows(2).all(|w| w[0] < w[1]), "active particles in increasing order");
     let gradients = scheme.needs_gradients();
-    let mut slot = vec![INACTIVE; p.len()];
-    for (k, &i) in active.iter().enumerate() {
-        slot[i as usize] = k as u32;
-    }
     let mut sums = Vec::with_capacity(active.len());
     let mut received = vec![Force::<T, D>::default(); active.len()];
     for chunk in active.chunks(CHUNK_PER_THREAD * rayon::current_num_threads()) {
-        type Own<T, const D: usize> = (ForceSum<T, D>, Vec<(u32, Force<T, D>)>);
+        type Own<T, const D: usize> = (ForceSum<T, D>, Vec<(usize, Force<T, D>)>);
         let own: Vec<Result<Own<T, D>, DriverError>> = chunk
             .par_iter()
             .map(|&i| {
@@ -86,24 +80,21 @@ pub fn force_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
                     sum.finest_neighbour = sum.finest_neighbour.max(b);
                     sum.coarsest_neighbour = sum.coarsest_neighbour.min(b);
                     sum.pairs += 1;
-                    let to = slot[j];
-                    if error.is_some() || (to != INACTIVE && j < i) {
+                    let to = slots.slot(j);
+                    if error.is_some() || (to.is_some() && j < i) {
                         // j, active and lower, evaluates this pair and sends i its share.
                         return;
                     }
                     let pair = Pair::new(d);
                     let them = side(p, j, gradients);
-                    let result = if to == INACTIVE {
-                        scheme.force(kernel, &me, &them, &pair).map(|f| (f, None))
-                    } else {
-                        scheme.force_pair(kernel, &me, &them, &pair).map(|(f, g)| (f, Some(g)))
+                    let result = match to {
+                        None => scheme.force(kernel, &me, &them, &pair).map(|f| (f, None)),
+                        Some(to) => scheme.force_pair(kernel, &me, &them, &pair).map(|(f, g)| (f, Some((to, g)))),
                     };
                     match result {
-                        Ok((f, g)) => {
+                        Ok((f, share)) => {
                             sum.force.accumulate(&f);
-                            if let Some(g) = g {
-                                sent.push((to, g));
-                            }
+                            sent.extend(share);
                         }
                         Err(source) => error = Some(DriverError::Scheme { id: p.ids[i], source }),
                     }
@@ -118,7 +109,7 @@ pub fn force_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
             let (sum, sent) = r?;
             sums.push(sum);
             for (to, g) in sent {
-                received[to as usize].accumulate(&g);
+                received[to].accumulate(&g);
             }
         }
     }

@@ -23,7 +23,7 @@ use crate::error::DriverError;
 use crate::force::{ForceSum, force_pass};
 use crate::kick::{U_FLOOR, kick};
 use crate::neighbours::Neighbours;
-use crate::state::{Particles, Step};
+use crate::state::{ActiveSlots, Particles, Step};
 use crate::timeline::{Tick, TimeLine};
 use crate::timestep::{bin_at, wanted_dt, woken_end};
 use gdisph_kernel::kernels::Kernel;
@@ -336,13 +336,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         // neighbours' energies, which a prediction does not follow (a hot neighbour arriving),
         // so their sums are recomputed (`refresh_pass`) before the active particles' forces.
         let refresh = self.scheme.weight() == Weight::InternalEnergy && !self.config.global_dt;
-        let mark = if refresh {
-            let mut m = vec![false; self.p.len()];
-            active.iter().for_each(|&i| m[i as usize] = true);
-            m
-        } else {
-            Vec::new()
-        };
+        let slots = ActiveSlots::new(self.p.len(), active);
         let halo = density_pass(
             &self.kernel,
             &self.scheme,
@@ -350,7 +344,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
             &self.neighbours,
             &mut self.p,
             active,
-            refresh.then_some(HaloQuery { supports: &self.supports, active: &mark }),
+            refresh.then_some(HaloQuery { supports: &self.supports, active: &slots }),
         )?;
         if !halo.is_empty() {
             refresh_pass(&self.kernel, &self.scheme, &self.neighbours, &mut self.p, &halo)?;
@@ -367,7 +361,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         }
         let middle = Instant::now();
         self.counters.seconds_density += (middle - start).as_secs_f64();
-        let sums = force_pass(&self.kernel, &self.scheme, &self.neighbours, &self.p, &self.supports, active)?;
+        let sums = force_pass(&self.kernel, &self.scheme, &self.neighbours, &self.p, &self.supports, active, &slots)?;
         self.counters.seconds_force += middle.elapsed().as_secs_f64();
         self.counters.steps += 1;
         self.counters.particle_updates += active.len() as u64;

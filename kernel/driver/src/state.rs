@@ -112,3 +112,35 @@ impl<T: Real, const D: usize> Particles<T, D> {
         apply(&mut self.ids, order);
     }
 }
+
+/// Where each particle stands in the list of the active ones (`None` when inactive): built once
+/// per evaluation, it tells the density pass which partners are inactive and the force pass
+/// where to send an active partner's share.
+#[derive(Clone, Debug)]
+pub struct ActiveSlots(Vec<u32>);
+
+impl ActiveSlots {
+    const INACTIVE: u32 = u32::MAX;
+
+    /// The slots of the `n` particles with `active` (indices, each at most once) active.
+    pub fn new(n: usize, active: &[u32]) -> Self {
+        let mut slots = vec![Self::INACTIVE; n];
+        for (k, &i) in active.iter().enumerate() {
+            slots[i as usize] = k as u32;
+        }
+        Self(slots)
+    }
+
+    /// Particle j's position in the active list, if it is active.
+    #[inline(always)]
+    pub fn slot(&self, j: usize) -> Option<usize> {
+        let s = self.0[j];
+        (s != Self::INACTIVE).then_some(s as usize)
+    }
+
+    /// Whether particle j is active.
+    #[inline(always)]
+    pub fn is_active(&self, j: usize) -> bool {
+        self.0[j] != Self::INACTIVE
+    }
+}

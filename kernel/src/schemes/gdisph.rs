@@ -89,9 +89,7 @@ impl<T: Real, const D: usize, S: RiemannSolver<T>> Scheme<T, D> for Gdisph<T, S>
         j: &Side<'_, T, D>,
         pair: &Pair<T, D>,
     ) -> Result<Force<T, D>, SchemeError> {
-        Ok(self
-            .pair_terms(kernel, i, j, pair)?
-            .map_or_else(|v_sig| Force { v_sig, ..Force::default() }, |t| t.force_on_i(i, j)))
+        Ok(self.pair_terms(kernel, i, j, pair)?.force_on_i(i, j))
     }
 
     /// One Riemann solve and one pair of kernel gradients for both sides: p*_ij = p*_ji bit
@@ -106,42 +104,44 @@ impl<T: Real, const D: usize, S: RiemannSolver<T>> Scheme<T, D> for Gdisph<T, S>
         j: &Side<'_, T, D>,
         pair: &Pair<T, D>,
     ) -> Result<(Force<T, D>, Force<T, D>), SchemeError> {
-        Ok(match self.pair_terms(kernel, i, j, pair)? {
-            Err(v_sig) => (Force { v_sig, ..Force::default() }, Force { v_sig, ..Force::default() }),
-            Ok(t) => (t.force_on_i(i, j), t.reversed().force_on_i(j, i)),
-        })
+        let t = self.pair_terms(kernel, i, j, pair)?;
+        Ok((t.force_on_i(i, j), t.reversed().force_on_i(j, i)))
     }
 }
 
-/// What both sides of a GDISPH pair share: the signal velocity, the pressures each side's
-/// term carries and the two kernel gradients, as seen from i.
+/// What both sides of a GDISPH pair share, as seen from i: the signal velocity and, unless the
+/// two particles coincide (r = 0, no direction and no force), the pressures each side's term
+/// carries and the two kernel gradients.
 #[derive(Clone, Copy)]
 struct PairTerms<T, const D: usize> {
     v_sig: T,
-    pressures: PairPressures<T>,
-    grads: (Vector<T, D>, Vector<T, D>),
+    terms: Option<(PairPressures<T>, KernelGradients<T, D>)>,
 }
+
+/// ∇_i W_ij(h_i) and ∇_i W_ij(h_j).
+type KernelGradients<T, const D: usize> = (Vector<T, D>, Vector<T, D>);
 
 impl<T: Real, const D: usize> PairTerms<T, D> {
     #[inline(always)]
     fn force_on_i(&self, i: &Side<'_, T, D>, j: &Side<'_, T, D>) -> Force<T, D> {
-        let (dv_dt, du_dt) = pair_force(i, j, self.grads, self.pressures);
-        Force { dv_dt, du_dt, v_sig: self.v_sig }
+        match self.terms {
+            Some((pressures, grads)) => {
+                let (dv_dt, du_dt) = pair_force(i, j, grads, pressures);
+                Force { dv_dt, du_dt, v_sig: self.v_sig }
+            }
+            None => Force { v_sig: self.v_sig, ..Force::default() },
+        }
     }
 
     /// The same terms seen from j.
     #[inline(always)]
     fn reversed(&self) -> Self {
-        Self {
-            v_sig: self.v_sig,
-            pressures: PairPressures { i: self.pressures.j, j: self.pressures.i },
-            grads: (-self.grads.1, -self.grads.0),
-        }
+        Self { v_sig: self.v_sig, terms: self.terms.map(|(p, g)| (PairPressures { i: p.j, j: p.i }, (-g.1, -g.0))) }
     }
 }
 
 impl<T: Real, S: RiemannSolver<T>> Gdisph<T, S> {
-    /// The pair's shared terms, or `Err(v_sig)` for a particle paired with itself (r = 0).
+    /// The pair's shared terms.
     #[inline(always)]
     fn pair_terms<K: Kernel<T, D>, const D: usize>(
         &self,
@@ -149,12 +149,12 @@ impl<T: Real, S: RiemannSolver<T>> Gdisph<T, S> {
         i: &Side<'_, T, D>,
         j: &Side<'_, T, D>,
         pair: &Pair<T, D>,
-    ) -> Result<Result<PairTerms<T, D>, T>, SchemeError> {
+    ) -> Result<PairTerms<T, D>, SchemeError> {
         let (di, dj) = (i.derived, j.derived);
         let w = approach_speed(i.particle, j.particle, pair);
         let v_sig = signal_velocity(di.sound_speed, dj.sound_speed, w);
         if pair.r == T::zero() {
-            return Ok(Err(v_sig));
+            return Ok(PairTerms { v_sig, terms: None });
         }
         let p_star = pair_star_state(&self.solver, &self.gas, self.reconstruction, i, j, pair)?.0;
         let pressures = match self.switch {
@@ -166,7 +166,8 @@ impl<T: Real, S: RiemannSolver<T>> Gdisph<T, S> {
                 mixed(T::lit(0.5) * (modified(di.balsara) + modified(dj.balsara)), p_star, di.pressure, dj.pressure)
             }
         };
-        Ok(Ok(PairTerms { v_sig, pressures, grads: super::pair_gradients(kernel, i.particle.h, j.particle.h, pair) }))
+        let grads = super::pair_gradients(kernel, i.particle.h, j.particle.h, pair);
+        Ok(PairTerms { v_sig, terms: Some((pressures, grads)) })
     }
 }
 
