@@ -35,6 +35,13 @@ fn runs_of_invalid_problems_exit_2_naming_the_problem() {
         &["pressure-equilibrium", "2D", "3D"],
     );
     bad_input(&["converge", "sod", "--scheme", "gdisph", "--n", "1,8"], &["n = 1"]);
+    // The limiter's gap means nothing with one step for all, and a gap beyond 8 bins (a factor
+    // 256 between neighbours' steps) is no limiter.
+    bad_input(
+        &["run", "sod", "--scheme", "gdisph", "--global-dt", "--max-bin-gap", "1", "--out", s(&out)],
+        &["--global-dt", "--max-bin-gap"],
+    );
+    bad_input(&["run", "sod", "--scheme", "gdisph", "--max-bin-gap", "9", "--out", s(&out)], &["--max-bin-gap", "9"]);
 }
 
 #[test]

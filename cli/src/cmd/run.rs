@@ -94,6 +94,10 @@ pub struct SchemeArgs {
     /// One time step for all particles instead of hierarchical bins.
     #[arg(long)]
     pub global_dt: bool,
+    /// The neighbour limiter: no particle's bin is more than this many bins (a factor 2 each)
+    /// coarser than its finest neighbour's (Saitoh & Makino 2009); 0 keeps neighbours in step.
+    #[arg(long, value_parser = clap::value_parser!(u8).range(0..=8), default_value_t = Defaults::MAX_BIN_GAP, conflicts_with = "global_dt")]
+    pub max_bin_gap: u8,
     /// Worker threads (default: all cores).
     #[arg(long, value_parser = crate::cmd::riemann::count)]
     pub threads: Option<usize>,
@@ -185,6 +189,7 @@ impl SchemeArgs {
                 smoothing: SmoothingLength { eta: self.eta, ..SmoothingLength::default() },
                 courant: self.courant,
                 global_dt: self.global_dt,
+                max_bin_gap: self.max_bin_gap,
                 ..RunConfig::default()
             },
             threads: self.threads,

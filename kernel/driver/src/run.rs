@@ -80,7 +80,8 @@ pub const GIT_REVISION: &str = env!("GDISPH_GIT_REVISION");
 impl RunSpec {
     /// The run's description as snapshot metadata: the problem's parameters and `scheme`,
     /// `kernel`, `solver`, `precision`, `dimension`, `n`, `eta`, `lattice`, the scheme options,
-    /// `code` and `git_revision`.
+    /// the time stepping (`time_stepping`, `courant` and, with bins, `max_bin_gap`), `code` and
+    /// `git_revision`.
     pub fn metadata(&self) -> Metadata {
         let mut m = self.problem.to_metadata();
         let mut s = |k: &str, v: &str| {
@@ -100,6 +101,9 @@ impl RunSpec {
         s("code", concat!("gdisph ", env!("CARGO_PKG_VERSION")));
         s("git_revision", GIT_REVISION);
         s("time_stepping", if self.config.global_dt { "global" } else { "hierarchical" });
+        if !self.config.global_dt {
+            m.insert("max_bin_gap".into(), MetaValue::I64(i64::from(self.config.max_bin_gap)));
+        }
         m.insert("n".into(), MetaValue::I64(self.n as i64));
         for (k, v) in [
             ("eta", self.config.smoothing.eta),

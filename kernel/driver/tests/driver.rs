@@ -1,7 +1,8 @@
 //! The reference driver end to end: every scheme runs a short Sod problem and conserves
 //! momentum and energy to round-off in both time-stepping modes; results do not depend on the
 //! thread count; the pressure-equilibrium square stays at rest with DISPH and GDISPH; f32 runs
-//! compute in f32.
+//! compute in f32; the default η keeps the strong shock's post-shock shell free of the odd–even
+//! mode.
 
 use gdisph_driver::problems::{PressureEquilibrium, Problem, ShockTube};
 use gdisph_driver::run::{Frame, Precision, RunSpec, Summary, run};
@@ -202,4 +203,56 @@ fn gsph_case_3_2_runs_the_strong_shock_with_its_cooling_held() {
     assert!(summary.counters.cooling_floor_hits > 0, "Case 3-2 needs the cap: {:?}", summary.counters);
     assert!(summary.energy_error.abs() < 2e-3, "energy error {:e}", summary.energy_error);
     assert!(frame.snapshot.densities.iter().all(|r| r.is_finite() && *r > 0.0));
+}
+
+/// The shell between the strong shock's contact and its shock has a uniform u in the exact
+/// solution. Riemann-solver SPH keeps an odd–even mode there when the kernel couples little
+/// more than nearest neighbours (docs/results.md, "Defaults", the η row): every other particle
+/// is heated to about three times the other's, at uniform pressure, so nothing restores it.
+/// The measure is the rms of u_k − (u_{k−1} + u_{k+1})/2 over the middle 60 % of the shell,
+/// relative to the shell's mean u: the exact profile gives 0, a clean run about 1 %.
+fn post_shock_alternation(eta: f64) -> f64 {
+    use gdisph_kernel::IdealGas;
+    use gdisph_kernel::riemann::{Exact, RiemannSolver, Side, State};
+    let tube = ShockTube::strong_shock();
+    let mut s = spec(Problem::ShockTube(tube), SchemeKind::Gdisph, 1, 400, tube.t_end);
+    s.config.smoothing.eta = eta;
+    let (_, frame) = run_to_end(&s);
+    let gas = IdealGas::new(tube.gamma).unwrap();
+    let [rho_l, v_l, p_l] = tube.left;
+    let [rho_r, v_r, p_r] = tube.right;
+    let left = State::new(&gas, Side::Left, rho_l, v_l, p_l).unwrap();
+    let right = State::new(&gas, Side::Right, rho_r, v_r, p_r).unwrap();
+    let star = Exact::default().solve(&gas, &left, &right).unwrap();
+    // The shock speed from the Rankine–Hugoniot conditions (Toro 2009 eq. 4.59).
+    let g = tube.gamma;
+    let c_r = (g * p_r / rho_r).sqrt();
+    let speed = v_r + c_r * ((g + 1.0) / (2.0 * g) * star.p / p_r + (g - 1.0) / (2.0 * g)).sqrt();
+    let (contact, shock) = (tube.x0 + star.u * tube.t_end, tube.x0 + speed * tube.t_end);
+    let (lo, hi) = (contact + 0.2 * (shock - contact), shock - 0.2 * (shock - contact));
+    let snap = &frame.snapshot;
+    let mut shell: Vec<(f64, f64)> = snap
+        .positions
+        .iter()
+        .zip(&snap.internal_energies)
+        .filter(|(x, _)| x[0] > lo && x[0] < hi)
+        .map(|(x, &u)| (x[0], u))
+        .collect();
+    shell.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let u: Vec<f64> = shell.iter().map(|&(_, u)| u).collect();
+    assert!(u.len() > 20, "only {} particles in the shell", u.len());
+    let mean = u.iter().sum::<f64>() / u.len() as f64;
+    let second: Vec<f64> = u.windows(3).map(|w| w[1] - 0.5 * (w[0] + w[2])).collect();
+    (second.iter().map(|d| d * d).sum::<f64>() / second.len() as f64).sqrt() / mean
+}
+
+/// The default η keeps GDISPH's post-shock shell free of the odd–even mode (4 % at n = 400;
+/// 0.4 % at η = 1.12, 0.8 % at 1.2), and the measure does see the mode where it lives: at
+/// η = 1.0 the alternation is as large as u itself (51 % at 1.05).
+#[test]
+fn the_default_eta_keeps_the_strong_shock_free_of_the_odd_even_mode() {
+    let default = post_shock_alternation(gdisph_driver::config::Defaults::ETA);
+    assert!(default < 0.1, "alternation {default:.3} at the default η");
+    let thin = post_shock_alternation(1.0);
+    assert!(thin > 0.5, "alternation {thin:.3} at η = 1.0: the measure misses the mode");
 }
