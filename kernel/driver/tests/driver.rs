@@ -213,7 +213,7 @@ fn gsph_case_3_2_runs_the_strong_shock_with_its_cooling_held() {
 /// relative to the shell's mean u: the exact profile gives 0, a clean run about 1 %.
 fn post_shock_alternation(eta: f64) -> f64 {
     use gdisph_kernel::IdealGas;
-    use gdisph_kernel::riemann::{Exact, RiemannSolver, Side, State};
+    use gdisph_kernel::riemann::{Exact, RiemannSolver, Side, State, Wave};
     let tube = ShockTube::strong_shock();
     let mut s = spec(Problem::ShockTube(tube), SchemeKind::Gdisph, 1, 400, tube.t_end);
     s.config.smoothing.eta = eta;
@@ -224,11 +224,8 @@ fn post_shock_alternation(eta: f64) -> f64 {
     let left = State::new(&gas, Side::Left, rho_l, v_l, p_l).unwrap();
     let right = State::new(&gas, Side::Right, rho_r, v_r, p_r).unwrap();
     let star = Exact::default().solve(&gas, &left, &right).unwrap();
-    // The shock speed from the Rankine–Hugoniot conditions (Toro 2009 eq. 4.59).
-    let g = tube.gamma;
-    let c_r = (g * p_r / rho_r).sqrt();
-    let speed = v_r + c_r * ((g + 1.0) / (2.0 * g) * star.p / p_r + (g - 1.0) / (2.0 * g)).sqrt();
-    let (contact, shock) = (tube.x0 + star.u * tube.t_end, tube.x0 + speed * tube.t_end);
+    assert_eq!(star.right_wave, Wave::Shock);
+    let (contact, shock) = (tube.x0 + star.u * tube.t_end, tube.x0 + star.right_speeds.head * tube.t_end);
     let (lo, hi) = (contact + 0.2 * (shock - contact), shock - 0.2 * (shock - contact));
     let snap = &frame.snapshot;
     let mut shell: Vec<(f64, f64)> = snap
