@@ -28,6 +28,14 @@ impl Defaults {
     /// The neighbour limiter: no particle steps more than 2^MAX_BIN_GAP times longer than a
     /// neighbour (Saitoh & Makino 2009).
     pub const MAX_BIN_GAP: u8 = 2;
+    /// For a scheme that heats by pairs (docs/equations.md §7.8): an inactive particle whose
+    /// pair heating at one event exceeds this fraction of its u is woken into the bin of the
+    /// active partner that heated it, so that a cold particle entering a shock is compressed
+    /// when it is heated (SWIFT synchronises the particles that feedback heats the same way,
+    /// `timestep_sync`). The strong shock's L1 with time bins is 0.056 without it, 0.048 at
+    /// 10⁻², 0.034 at 10⁻³ and 0.0335 at 0, against 0.032 with one global step
+    /// (docs/results.md, "Defaults").
+    pub const PAIR_HEAT_SYNC: f64 = 1e-3;
 }
 
 /// Time-stepping and neighbour-search parameters.

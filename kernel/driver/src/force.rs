@@ -8,10 +8,17 @@
 //! active particles (86 % of them in 3D Sedov at 32³). The higher index's share is sent back
 //! and added after its own sum, in the senders' order, so that the result does not depend on
 //! the thread count.
+//!
+//! A scheme that [heats by pairs](Scheme::heats_by_pairs) has that heating applied as an
+//! amount, not a rate (docs/equations.md §7.8): each evaluated pair adds du_pair × τ_ij to
+//! the u of both its particles, the inactive partner's too, τ_ij the time since the pair was
+//! last evaluated (now − the later of the two steps' starts). Over any time both particles of
+//! a pair have then received the pair's heating for the same intervals, whatever their bins.
 
 use crate::error::DriverError;
 use crate::neighbours::Neighbours;
 use crate::state::{ActiveSlots, Particles};
+use crate::timeline::{Tick, TimeLine};
 use gdisph_kernel::Real;
 use gdisph_kernel::kernels::Kernel;
 use gdisph_kernel::schemes::{Force, Pair, Scheme, Side};
@@ -28,6 +35,21 @@ pub struct ForceSum<T, const D: usize> {
     pub coarsest_neighbour: u8,
     /// Pair terms summed into `force` (a pair of two active particles gives one to each).
     pub pairs: u64,
+    /// The pairs' heating delivered at this event (per unit mass), Σ_j du_pair,ij τ_ij.
+    pub pair_heat: T,
+}
+
+/// The force pass's results: one sum per active particle, and the pairs' heating (per unit
+/// mass) delivered to inactive particles, in a deterministic order, to be added to their u.
+pub type ForcePass<T, const D: usize> = (Vec<ForceSum<T, D>>, Vec<(u32, T, u32)>);
+
+/// What tells the time each pair has gone unevaluated, for a scheme that heats by pairs.
+#[derive(Clone, Copy, Debug)]
+pub struct PairClock<'a> {
+    /// The time line.
+    pub line: &'a TimeLine,
+    /// This event's tick.
+    pub now: Tick,
 }
 
 /// A view of particle k for the scheme.
@@ -46,7 +68,9 @@ pub fn side<T: Real, const D: usize>(p: &Particles<T, D>, k: usize, gradients: b
 const CHUNK_PER_THREAD: usize = 2048;
 
 /// The summed pair forces on every particle of `active` (in increasing index order, as the
-/// event loop makes it; `slots` its [`ActiveSlots`]), `supports` the current support radii.
+/// event loop makes it; `slots` its [`ActiveSlots`]), `supports` the current support radii;
+/// `clock` is needed when the scheme heats by pairs (without it no pair heating is applied).
+#[allow(clippy::too_many_arguments)]
 pub fn force_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
     kernel: &K,
     scheme: &S,
@@ -55,13 +79,21 @@ pub fn force_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
     supports: &[T],
     active: &[u32],
     slots: &ActiveSlots,
-) -> Result<Vec<ForceSum<T, D>>, DriverError> {
+    clock: Option<PairClock<'_>>,
+) -> Result<ForcePass<T, D>, DriverError> {
     debug_assert!(active.windows(2).all(|w| w[0] < w[1]), "active particles in increasing order");
     let gradients = scheme.needs_gradients();
+    let clock = clock.filter(|_| scheme.heats_by_pairs());
+    // τ_ij: both particles were active at the later of their steps' starts, and neither since.
+    let unevaluated = |i: usize, j: usize| match clock {
+        Some(e) => T::lit(e.line.interval(p.steps[i].t0.max(p.steps[j].t0), e.now)),
+        None => T::zero(),
+    };
     let mut sums = Vec::with_capacity(active.len());
-    let mut received = vec![Force::<T, D>::default(); active.len()];
+    let mut received = vec![(Force::<T, D>::default(), T::zero()); active.len()];
+    let mut to_inactive = Vec::new();
     for chunk in active.chunks(CHUNK_PER_THREAD * rayon::current_num_threads()) {
-        type Own<T, const D: usize> = (ForceSum<T, D>, Vec<(usize, Force<T, D>)>);
+        type Own<T, const D: usize> = (ForceSum<T, D>, Vec<(usize, Force<T, D>, T)>, Vec<(u32, T, u32)>);
         let own: Vec<Result<Own<T, D>, DriverError>> = chunk
             .par_iter()
             .map(|&i| {
@@ -72,8 +104,10 @@ pub fn force_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
                     finest_neighbour: 0,
                     coarsest_neighbour: u8::MAX,
                     pairs: 0,
+                    pair_heat: T::zero(),
                 };
                 let mut sent = Vec::new();
+                let mut given = Vec::new();
                 let mut error = None;
                 neighbours.for_each_pair(&p.positions, supports, i, |j, d| {
                     let b = p.steps[j].bin;
@@ -94,27 +128,36 @@ pub fn force_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
                     match result {
                         Ok((f, share)) => {
                             sum.force.accumulate(&f);
-                            sent.extend(share);
+                            let tau = if clock.is_some() { unevaluated(i, j) } else { T::zero() };
+                            sum.pair_heat += f.du_pair * tau;
+                            match share {
+                                Some((to, g)) => sent.push((to, g, g.du_pair * tau)),
+                                None if clock.is_some() => given.push((j as u32, f.du_pair * tau, i as u32)),
+                                None => {}
+                            }
                         }
                         Err(source) => error = Some(DriverError::Scheme { id: p.ids[i], source }),
                     }
                 });
                 match error {
                     Some(e) => Err(e),
-                    None => Ok((sum, sent)),
+                    None => Ok((sum, sent, given)),
                 }
             })
             .collect();
         for r in own {
-            let (sum, sent) = r?;
+            let (sum, sent, given) = r?;
             sums.push(sum);
-            for (to, g) in sent {
-                received[to].accumulate(&g);
+            for (to, g, e) in sent {
+                received[to].0.accumulate(&g);
+                received[to].1 += e;
             }
+            to_inactive.extend(given);
         }
     }
-    for (sum, r) in sums.iter_mut().zip(&received) {
+    for (sum, (r, e)) in sums.iter_mut().zip(&received) {
         sum.force.accumulate(r);
+        sum.pair_heat += *e;
     }
-    Ok(sums)
+    Ok((sums, to_inactive))
 }

@@ -97,7 +97,7 @@ mod tests {
         let mut work = Particle { velocity: v0, u: 2.0, mass: 1.0, h: 0.1, position: Vector::zero() };
         let e0 = 0.5 * v0.norm2() + 2.0;
         let dt = 0.01;
-        let f = |v: Vector<f64, 2>| Force { dv_dt: a, du_dt: -v.dot(a), v_sig: 1.0 };
+        let f = |v: Vector<f64, 2>| Force { dv_dt: a, du_dt: -v.dot(a), v_sig: 1.0, du_pair: 0.0 };
         // The start: a first half-kick only.
         let out = kick(&mut step, &mut work, &f(v0), 0.0, 0.5 * dt);
         assert_eq!(out, Kicked::default());
@@ -117,7 +117,7 @@ mod tests {
         let a = Vector::new([1.0_f64]);
         let mut step = Step { v_half: Vector::zero(), u_half: 1.0, u0: 1.0, ..Step::default() };
         let mut work = Particle { velocity: Vector::zero(), u: 1.0, mass: 1.0, h: 0.1, position: Vector::zero() };
-        let f = Force { dv_dt: a, du_dt: 0.0, v_sig: 1.0 };
+        let f = Force { dv_dt: a, du_dt: 0.0, v_sig: 1.0, du_pair: 0.0 };
         kick(&mut step, &mut work, &f, 0.0, 0.5);
         // Planned step 1, cut at 0.25 by a wake-up: v(0.25) = 0.25 exactly.
         kick(&mut step, &mut work, &f, 0.25, 0.0);

@@ -16,11 +16,11 @@
 //! output time and never change the dynamics, so the final state is the same for any number
 //! of outputs.
 
-use crate::config::RunConfig;
+use crate::config::{Defaults, RunConfig};
 use crate::density::{HaloQuery, density_pass, gradient_pass, refresh_pass};
 use crate::domain::Domain;
 use crate::error::DriverError;
-use crate::force::{ForceSum, force_pass};
+use crate::force::{ForceSum, PairClock, force_pass};
 use crate::kick::{U_FLOOR, kick};
 use crate::neighbours::Neighbours;
 use crate::state::{ActiveSlots, Particles, Step};
@@ -110,6 +110,8 @@ pub struct Simulation<T: Real, const D: usize, K, S> {
     line: TimeLine,
     /// The last event.
     now: Tick,
+    /// Inactive particles the last force pass heated by pairs, with their heaters.
+    heated: Vec<(u32, u32)>,
     /// The smallest u a kick or a prediction may leave.
     counters: Counters,
 }
@@ -153,6 +155,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
             line: TimeLine::new(t_begin, t_end, f64::INFINITY),
             now: 0,
             counters: Counters { grid_builds: 1, ..Counters::default() },
+            heated: Vec::new(),
         };
         let all: Vec<u32> = (0..sim.p.len() as u32).collect();
         let sums = sim.evaluate(&all)?;
@@ -310,7 +313,11 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         let bins = self.choose_bins(&active, &sums, &wanted)?;
         self.start_steps(&active, &sums, &bins)?;
         if !self.config.global_dt {
-            self.wake_neighbours(&active, &sums);
+            let heated: Vec<(usize, u8)> = std::mem::take(&mut self.heated)
+                .into_iter()
+                .map(|(j, by)| (j as usize, self.p.steps[by as usize].bin))
+                .collect();
+            self.wake_neighbours(&active, &sums, heated);
         }
         self.counters.seconds_other += start.elapsed().as_secs_f64();
         Ok(())
@@ -361,7 +368,31 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         }
         let middle = Instant::now();
         self.counters.seconds_density += (middle - start).as_secs_f64();
-        let sums = force_pass(&self.kernel, &self.scheme, &self.neighbours, &self.p, &self.supports, active, &slots)?;
+        let clock = PairClock { line: &self.line, now: self.now };
+        let (sums, pair_heat) = force_pass(
+            &self.kernel,
+            &self.scheme,
+            &self.neighbours,
+            &self.p,
+            &self.supports,
+            active,
+            &slots,
+            Some(clock),
+        )?;
+        let mut heated = Vec::new();
+        let sync = T::lit(Defaults::PAIR_HEAT_SYNC);
+        for (j, e, by) in pair_heat {
+            // An inactive particle's pair heating joins its u at once: its prediction and its
+            // next kick start from u_half. Heated by more than a trace, it is woken into its
+            // heater's bin (see `Defaults::PAIR_HEAT_SYNC`).
+            let u = &mut self.p.steps[j as usize].u_half;
+            if e.abs() > sync * *u {
+                heated.push((j, by));
+            }
+            let hit = add_pair_heat(u, e);
+            self.counters.cooling_floor_hits += hit as u64;
+        }
+        self.heated = heated;
         self.counters.seconds_force += middle.elapsed().as_secs_f64();
         self.counters.steps += 1;
         self.counters.particle_updates += active.len() as u64;
@@ -454,6 +485,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
             let tau = T::lit(self.line.interval(step.t0, now));
             let t1 = if now >= end { end } else { self.line.step_end(now, b) };
             let next_kick = T::lit(0.5 * self.line.interval(now, t1));
+            let pair_floor = add_pair_heat(&mut step.u_half, s.pair_heat);
             let out = kick(step, &mut self.p.work[i], &s.force, tau, next_kick);
             step.t0 = now;
             step.t1 = t1;
@@ -461,7 +493,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
             self.p.fresh[i] = self.p.derived[i];
             self.counters.finest_bin = self.counters.finest_bin.max(b);
             self.counters.energy_corrections_skipped += out.correction_skipped as u64;
-            self.counters.cooling_floor_hits += out.floor_hit as u64;
+            self.counters.cooling_floor_hits += (out.floor_hit || pair_floor) as u64;
             if out.unphysical {
                 return Err(DriverError::Unphysical {
                     id: self.p.ids[i],
@@ -474,8 +506,10 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
     }
 
     /// The limiter's wake-ups: every neighbour of an active particle more than the allowed
-    /// gap coarser has its step cut at the next tick of the allowed bin.
-    fn wake_neighbours(&mut self, active: &[u32], sums: &[ForceSum<T, D>]) {
+    /// gap coarser has its step cut at the next tick of the allowed bin, and so has every
+    /// particle of `heated` (index, the bin of the active partner whose pair heated it) at the
+    /// next tick of that bin.
+    fn wake_neighbours(&mut self, active: &[u32], sums: &[ForceSum<T, D>], heated: Vec<(usize, u8)>) {
         let gap = self.config.max_bin_gap;
         let proposals: Vec<(usize, u8)> = active
             .par_iter()
@@ -492,7 +526,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
                 v
             })
             .collect();
-        for (j, want) in proposals {
+        for (j, want) in proposals.into_iter().chain(heated) {
             let step = &mut self.p.steps[j];
             if step.bin < want && step.t1 > self.now {
                 let t1 = woken_end(&self.line, self.now, want, step.t1);
@@ -504,6 +538,19 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
             }
         }
     }
+}
+
+/// Adds a pair heating `e` (per unit mass) to `u`, holding u at [`U_FLOOR`] of its value
+/// at most, as a kick does; returns whether the floor held it.
+#[inline]
+fn add_pair_heat<T: Real>(u: &mut T, e: T) -> bool {
+    let floor = T::lit(U_FLOOR) * *u;
+    *u += e;
+    let hit = *u < floor;
+    if hit {
+        *u = floor;
+    }
+    hit
 }
 
 /// A particle's velocity, u, h and derived quantities predicted a time `tau` after its step

@@ -50,9 +50,9 @@ mod tests {
     #[test]
     fn the_criteria_take_the_smallest_step() {
         let config = RunConfig::default();
-        let f = Force { dv_dt: Vector::new([0.0_f64]), du_dt: 0.0, v_sig: 2.0 };
+        let f = Force { dv_dt: Vector::new([0.0_f64]), du_dt: 0.0, v_sig: 2.0, du_pair: 0.0 };
         assert_eq!(wanted_dt(&config, 0.1, 1.0, &f), config.courant * 0.1 / 2.0);
-        let f = Force { dv_dt: Vector::new([1e6_f64]), du_dt: 0.0, v_sig: 2.0 };
+        let f = Force { dv_dt: Vector::new([1e6_f64]), du_dt: 0.0, v_sig: 2.0, du_pair: 0.0 };
         assert_eq!(wanted_dt(&config, 0.1, 1.0, &f), config.force_factor * (0.1 / 1e6_f64).sqrt());
         // Fast cooling does not shorten the step: the kick caps it.
         let cooling = Force { du_dt: -1e12, ..f };

@@ -2,12 +2,12 @@
 //! momentum and energy to round-off in both time-stepping modes; results do not depend on the
 //! thread count; the pressure-equilibrium square stays at rest with DISPH and GDISPH; f32 runs
 //! compute in f32; the default η keeps the strong shock's post-shock shell free of the odd–even
-//! mode.
+//! mode, and so does the shared dissipation with time bins.
 
 use gdisph_driver::problems::{PressureEquilibrium, Problem, ShockTube};
 use gdisph_driver::run::{Frame, Precision, RunSpec, Summary, run};
 use gdisph_kernel::kernels::KernelKind;
-use gdisph_kernel::schemes::SchemeKind;
+use gdisph_kernel::schemes::{Dissipation, SchemeKind};
 
 fn spec(problem: Problem, scheme: SchemeKind, dim: usize, n: usize, t_end: f64) -> RunSpec {
     RunSpec { t_end, ..RunSpec::new(problem, scheme, dim, n) }
@@ -209,14 +209,21 @@ fn gsph_case_3_2_runs_the_strong_shock_with_its_cooling_held() {
 /// solution. Riemann-solver SPH keeps an odd–even mode there when the kernel couples little
 /// more than nearest neighbours (docs/results.md, "Defaults", the η row): every other particle
 /// is heated to about three times the other's, at uniform pressure, so nothing restores it.
-/// The measure is the rms of u_k − (u_{k−1} + u_{k+1})/2 over the middle 60 % of the shell,
+/// `alternation` is the rms of u_k − (u_{k−1} + u_{k+1})/2 over the middle 60 % of the shell,
 /// relative to the shell's mean u: the exact profile gives 0, a clean run about 1 %.
-fn post_shock_alternation(eta: f64) -> f64 {
+struct Shell {
+    alternation: f64,
+    /// The shell's mean density and the exact one, ρ*_R.
+    rho: (f64, f64),
+}
+
+fn post_shock_shell(eta: f64, dissipation: Dissipation) -> Shell {
     use gdisph_kernel::IdealGas;
     use gdisph_kernel::riemann::{Exact, RiemannSolver, Side, State, Wave};
     let tube = ShockTube::strong_shock();
     let mut s = spec(Problem::ShockTube(tube), SchemeKind::Gdisph, 1, 400, tube.t_end);
     s.config.smoothing.eta = eta;
+    s.options.dissipation = dissipation;
     let (_, frame) = run_to_end(&s);
     let gas = IdealGas::new(tube.gamma).unwrap();
     let [rho_l, v_l, p_l] = tube.left;
@@ -228,19 +235,18 @@ fn post_shock_alternation(eta: f64) -> f64 {
     let (contact, shock) = (tube.x0 + star.u * tube.t_end, tube.x0 + star.right_speeds.head * tube.t_end);
     let (lo, hi) = (contact + 0.2 * (shock - contact), shock - 0.2 * (shock - contact));
     let snap = &frame.snapshot;
-    let mut shell: Vec<(f64, f64)> = snap
-        .positions
-        .iter()
-        .zip(&snap.internal_energies)
-        .filter(|(x, _)| x[0] > lo && x[0] < hi)
-        .map(|(x, &u)| (x[0], u))
+    let mut shell: Vec<(f64, f64, f64)> = (0..snap.positions.len())
+        .filter(|&k| snap.positions[k][0] > lo && snap.positions[k][0] < hi)
+        .map(|k| (snap.positions[k][0], snap.internal_energies[k], snap.densities[k]))
         .collect();
     shell.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let u: Vec<f64> = shell.iter().map(|&(_, u)| u).collect();
+    let u: Vec<f64> = shell.iter().map(|&(_, u, _)| u).collect();
     assert!(u.len() > 20, "only {} particles in the shell", u.len());
     let mean = u.iter().sum::<f64>() / u.len() as f64;
     let second: Vec<f64> = u.windows(3).map(|w| w[1] - 0.5 * (w[0] + w[2])).collect();
-    (second.iter().map(|d| d * d).sum::<f64>() / second.len() as f64).sqrt() / mean
+    let alternation = (second.iter().map(|d| d * d).sum::<f64>() / second.len() as f64).sqrt() / mean;
+    let rho = shell.iter().map(|&(_, _, r)| r).sum::<f64>() / shell.len() as f64;
+    Shell { alternation, rho: (rho, star.rho_right) }
 }
 
 /// The default η keeps GDISPH's post-shock shell free of the odd–even mode (4 % at n = 400;
@@ -248,8 +254,21 @@ fn post_shock_alternation(eta: f64) -> f64 {
 /// η = 1.0 the alternation is as large as u itself (51 % at 1.05).
 #[test]
 fn the_default_eta_keeps_the_strong_shock_free_of_the_odd_even_mode() {
-    let default = post_shock_alternation(gdisph_driver::config::Defaults::ETA);
+    let default = post_shock_shell(gdisph_driver::config::Defaults::ETA, Dissipation::PerSide).alternation;
     assert!(default < 0.1, "alternation {default:.3} at the default η");
-    let thin = post_shock_alternation(1.0);
+    let thin = post_shock_shell(1.0, Dissipation::PerSide).alternation;
     assert!(thin > 0.5, "alternation {thin:.3} at η = 1.0: the measure misses the mode");
+}
+
+/// The shared dissipation removes the mode where the per-side form has it (η = 1.05: 0.4 %
+/// against 51 %), with time bins; and the pair heating's synchronisation
+/// (`Defaults::PAIR_HEAT_SYNC`) keeps the shocked gas at its exact density: the shell's mean ρ
+/// is 0.2 % short of ρ*_R with it, 0.7 % short without it (heated before it is compressed, the
+/// gas gains entropy), and 0.04 % over with one global step.
+#[test]
+fn shared_dissipation_keeps_the_shell_smooth_and_at_its_density_in_time_bins() {
+    let shell = post_shock_shell(1.05, Dissipation::Shared);
+    assert!(shell.alternation < 0.1, "alternation {:.3} with the shared dissipation", shell.alternation);
+    let (rho, exact) = shell.rho;
+    assert!((rho / exact - 1.0).abs() < 4e-3, "shell density {rho:.4} against ρ*_R = {exact:.4}");
 }

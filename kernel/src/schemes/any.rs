@@ -2,8 +2,8 @@
 //! implementing [`Scheme`] by dispatch), for drivers, command lines and the C interface.
 
 use super::{
-    DensitySum, Derived, Disph, Force, Gdf, Gdisph, Gsph, GsphEnergy, Pair, Particle, PressureSwitch, Reconstruction,
-    Scheme, SchemeError, Side, Ssph, SsphAc, Viscosity, Weight,
+    DensitySum, Derived, Disph, Dissipation, Force, Gdf, Gdisph, Gsph, GsphEnergy, Pair, Particle, PressureSwitch,
+    Reconstruction, Scheme, SchemeError, Side, Ssph, SsphAc, Viscosity, Weight,
 };
 use crate::kernels::Kernel;
 use crate::riemann::{AnySolver, SolverKind};
@@ -66,7 +66,7 @@ impl SchemeKind {
                     (_, Some(beta)) => PressureSwitch::Modified(T::lit(beta)),
                     (_, None) => PressureSwitch::Balsara,
                 };
-                let gdisph = Gdisph { gas, solver, switch, reconstruction };
+                let gdisph = Gdisph { gas, solver, switch, reconstruction, dissipation: options.dissipation };
                 if self == SchemeKind::Gdisph { AnyScheme::Gdisph(gdisph) } else { AnyScheme::GdisphBalsara(gdisph) }
             }
         }
@@ -92,6 +92,8 @@ pub struct SchemeOptions {
     /// β of the modified switch (Yuasa & Mori 2023 eq. 40) for `gdisph-balsara`; `None` is the plain
     /// Balsara switch (β = 1).
     pub beta: Option<f64>,
+    /// How GDISPH divides a pair's heating. Default [`Dissipation::PerSide`].
+    pub dissipation: Dissipation,
 }
 
 impl SchemeOptions {
@@ -104,6 +106,7 @@ impl SchemeOptions {
         solver: SolverKind::Pvrs,
         reconstruction: Reconstruction::SECOND_ORDER,
         beta: None,
+        dissipation: Dissipation::PerSide,
     };
 }
 
@@ -126,6 +129,10 @@ impl<T: Real, const D: usize> Scheme<T, D> for AnyScheme<T> {
 
     fn needs_gradients(&self) -> bool {
         dispatch_scheme!(self, |s| Scheme::<T, D>::needs_gradients(s))
+    }
+
+    fn heats_by_pairs(&self) -> bool {
+        dispatch_scheme!(self, |s| Scheme::<T, D>::heats_by_pairs(s))
     }
 
     fn finish_density(&self, p: &Particle<T, D>, sum: &DensitySum<T>) -> Result<Derived<T>, SchemeError> {

@@ -61,6 +61,6 @@ impl<T: Real, const D: usize> Scheme<T, D> for Gdf<T> {
         dv_dt += av_dv;
         du_dt += av_du;
         let w = approach_speed(i.particle, j.particle, pair);
-        Ok(Force { dv_dt, du_dt, v_sig: signal_velocity(di.sound_speed, dj.sound_speed, w) })
+        Ok(Force { dv_dt, du_dt, v_sig: signal_velocity(di.sound_speed, dj.sound_speed, w), du_pair: T::zero() })
     }
 }

@@ -1,7 +1,7 @@
 //! Godunov DISPH (Yuasa & Mori 2023 eqs. 7–18 and 40).
 
 use super::reconstruction::{Reconstruction, pair_star_state};
-use super::volume_element::{PairPressures, pair_force, switched_pressure};
+use super::volume_element::{PairPressures, own_term_energy_rates, pair_force, switched_pressure};
 use super::{Force, Pair, Scheme, SchemeError, Side, Weight, approach_speed, signal_velocity};
 use crate::kernels::Kernel;
 use crate::riemann::RiemannSolver;
@@ -19,6 +19,28 @@ pub enum PressureSwitch<T> {
     /// The modified switch F'_i = 1 + β(F_i − 1) in place of F_i (Yuasa & Mori 2023 eq. 40): β = 1 is the
     /// Balsara form, β = 0 plain GDISPH. β should lie in [0, 1].
     Modified(T),
+}
+
+crate::registry! {
+    /// How a GDISPH pair's heating beyond DISPH's is divided between its two particles.
+    ///
+    /// In Yuasa & Mori 2023 eq. 15 each side's energy equation carries its own term with p*_ij,
+    /// so side i gains Δ_i = du_i(p*_ij) − du_i(P_i) on top of DISPH's du_i(P_i). The pair's
+    /// dissipation is m_iΔ_i + m_jΔ_j; how it is split between the sides differs from an equal
+    /// share by an exchange first order in P_i − P_j, which behind a strong shock drives an
+    /// odd–even mode in u at η < 1.1 (docs/results.md, "Defaults").
+    #[derive(Default)]
+    pub enum Dissipation: "dissipation" {
+        /// Each side's own Δ (Yuasa & Mori 2023 eq. 15).
+        #[default]
+        PerSide = "per-side",
+        /// The pair's dissipation shared in equal parts per unit mass: both sides gain
+        /// (m_iΔ_i + m_jΔ_j)/(m_i + m_j) (docs/equations.md §4.6). It goes to
+        /// [`Force::du_pair`], so that a driver with time bins applies it to both sides over
+        /// the same interval ([`Scheme::heats_by_pairs`]), and `du_dt` is DISPH's. Momentum is
+        /// that of eq. 16 either way, and so is the pair's total energy rate.
+        Shared = "shared",
+    }
 }
 
 /// GDISPH: DISPH with the pressures replaced by the pair's Riemann pressure p*_ij,
@@ -52,12 +74,20 @@ pub struct Gdisph<T, S = crate::riemann::Pvrs> {
     pub switch: PressureSwitch<T>,
     /// First- or second-order Riemann states.
     pub reconstruction: Reconstruction,
+    /// Each side's own heating, or the pair's shared.
+    pub dissipation: Dissipation,
 }
 
 impl<T: Real, S: RiemannSolver<T>> Gdisph<T, S> {
     /// Plain first-order GDISPH with `solver`.
     pub fn new(gas: IdealGas<T>, solver: S) -> Self {
-        Self { gas, solver, switch: PressureSwitch::Off, reconstruction: Reconstruction::FirstOrder }
+        Self {
+            gas,
+            solver,
+            switch: PressureSwitch::Off,
+            reconstruction: Reconstruction::FirstOrder,
+            dissipation: Dissipation::PerSide,
+        }
     }
 
     /// The same scheme with `switch`.
@@ -79,6 +109,10 @@ impl<T: Real, const D: usize, S: RiemannSolver<T>> Scheme<T, D> for Gdisph<T, S>
 
     fn needs_gradients(&self) -> bool {
         self.reconstruction.is_second_order()
+    }
+
+    fn heats_by_pairs(&self) -> bool {
+        self.dissipation == Dissipation::Shared
     }
 
     #[inline(always)]
@@ -116,6 +150,8 @@ impl<T: Real, const D: usize, S: RiemannSolver<T>> Scheme<T, D> for Gdisph<T, S>
 struct PairTerms<T, const D: usize> {
     v_sig: T,
     terms: Option<(PairPressures<T>, KernelGradients<T, D>)>,
+    /// With [`Dissipation::Shared`], P̃ − P of each side (the pressures of its Δ).
+    excess: Option<PairPressures<T>>,
 }
 
 /// ∇_i W_ij(h_i) and ∇_i W_ij(h_j).
@@ -127,7 +163,16 @@ impl<T: Real, const D: usize> PairTerms<T, D> {
         match self.terms {
             Some((pressures, grads)) => {
                 let (dv_dt, du_dt) = pair_force(i, j, grads, pressures);
-                Force { dv_dt, du_dt, v_sig: self.v_sig }
+                let (du_dt, du_pair) = match self.excess {
+                    None => (du_dt, T::zero()),
+                    Some(excess) => {
+                        let (m_i, m_j) = (i.particle.mass, j.particle.mass);
+                        let (delta_i, delta_j) = own_term_energy_rates(i, j, grads, excess);
+                        // Symmetric in i and j to the bit: both sides get the same number.
+                        (du_dt - delta_i, (m_i * delta_i + m_j * delta_j) / (m_i + m_j))
+                    }
+                };
+                Force { dv_dt, du_dt, v_sig: self.v_sig, du_pair }
             }
             None => Force { v_sig: self.v_sig, ..Force::default() },
         }
@@ -136,7 +181,12 @@ impl<T: Real, const D: usize> PairTerms<T, D> {
     /// The same terms seen from j.
     #[inline(always)]
     fn reversed(&self) -> Self {
-        Self { v_sig: self.v_sig, terms: self.terms.map(|(p, g)| (PairPressures { i: p.j, j: p.i }, (-g.1, -g.0))) }
+        let swap = |p: PairPressures<T>| PairPressures { i: p.j, j: p.i };
+        Self {
+            v_sig: self.v_sig,
+            terms: self.terms.map(|(p, g)| (swap(p), (-g.1, -g.0))),
+            excess: self.excess.map(swap),
+        }
     }
 }
 
@@ -154,7 +204,7 @@ impl<T: Real, S: RiemannSolver<T>> Gdisph<T, S> {
         let w = approach_speed(i.particle, j.particle, pair);
         let v_sig = signal_velocity(di.sound_speed, dj.sound_speed, w);
         if pair.r == T::zero() {
-            return Ok(PairTerms { v_sig, terms: None });
+            return Ok(PairTerms { v_sig, terms: None, excess: None });
         }
         let p_star = pair_star_state(&self.solver, &self.gas, self.reconstruction, i, j, pair)?.0;
         let pressures = match self.switch {
@@ -167,7 +217,9 @@ impl<T: Real, S: RiemannSolver<T>> Gdisph<T, S> {
             }
         };
         let grads = super::pair_gradients(kernel, i.particle.h, j.particle.h, pair);
-        Ok(PairTerms { v_sig, terms: Some((pressures, grads)) })
+        let excess = (self.dissipation == Dissipation::Shared)
+            .then(|| PairPressures { i: pressures.i - di.pressure, j: pressures.j - dj.pressure });
+        Ok(PairTerms { v_sig, terms: Some((pressures, grads)), excess })
     }
 }
 

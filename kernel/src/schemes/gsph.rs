@@ -92,6 +92,6 @@ impl<T: Real, const D: usize, S: RiemannSolver<T>> Scheme<T, D> for Gsph<T, S> {
             }
             GsphEnergy::Case3_2 => T::lit(0.5) * m_p * (i.particle.velocity - j.particle.velocity).dot(b),
         };
-        Ok(Force { dv_dt, du_dt, v_sig })
+        Ok(Force { dv_dt, du_dt, v_sig, du_pair: T::zero() })
     }
 }

@@ -56,7 +56,7 @@ mod tests;
 pub use any::{AnyScheme, SchemeKind, SchemeOptions};
 pub use disph::Disph;
 pub use gdf::Gdf;
-pub use gdisph::{Gdisph, PressureSwitch};
+pub use gdisph::{Dissipation, Gdisph, PressureSwitch};
 pub use gsph::{Gsph, GsphEnergy};
 pub use reconstruction::{GradientSum, Gradients, Reconstruction};
 pub use ssph::Ssph;
@@ -286,6 +286,11 @@ pub struct Force<T, const D: usize> {
     /// The largest pair signal velocity v_sig,ij = c_i + c_j − 3 min(0, v_ij·r_ij/|r_ij|)
     /// (Monaghan 1997), for the Courant condition.
     pub v_sig: T,
+    /// The pair's heating, the same for both of its particles (du_pair,ij = du_pair,ji), kept
+    /// out of `du_dt` so that a driver with time bins can apply it to both particles over the
+    /// same interval ([`Scheme::heats_by_pairs`]; docs/equations.md §7.8). Zero unless the
+    /// scheme heats by pairs.
+    pub du_pair: T,
 }
 
 impl<T: Real, const D: usize> Force<T, D> {
@@ -294,6 +299,7 @@ impl<T: Real, const D: usize> Force<T, D> {
     pub fn accumulate(&mut self, pair: &Self) {
         self.dv_dt += pair.dv_dt;
         self.du_dt += pair.du_dt;
+        self.du_pair += pair.du_pair;
         self.v_sig = self.v_sig.max(pair.v_sig);
     }
 }
@@ -400,6 +406,13 @@ pub trait Scheme<T: Real, const D: usize>: Copy + Send + Sync + fmt::Debug {
 
     /// Whether the force pass reads [`Side::gradients`] (a gradient pass must run first).
     fn needs_gradients(&self) -> bool {
+        false
+    }
+
+    /// Whether the pair forces carry a [`Force::du_pair`]: a heating that a driver applies to
+    /// both particles of a pair at once, over the time since the pair was last evaluated
+    /// (docs/equations.md §7.8), instead of as a rate at each particle's own times.
+    fn heats_by_pairs(&self) -> bool {
         false
     }
 

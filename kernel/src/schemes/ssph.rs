@@ -72,5 +72,5 @@ pub(crate) fn pressure_and_viscosity<T: Real, const D: usize>(
     dv_dt += av_dv;
     du_dt += av_du;
     let w = approach_speed(i.particle, j.particle, pair);
-    Force { dv_dt, du_dt, v_sig: signal_velocity(i.derived.sound_speed, j.derived.sound_speed, w) }
+    Force { dv_dt, du_dt, v_sig: signal_velocity(i.derived.sound_speed, j.derived.sound_speed, w), du_pair: T::zero() }
 }

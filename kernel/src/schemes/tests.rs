@@ -8,6 +8,7 @@ extern crate std;
 use super::*;
 use crate::kernels::{CubicSpline, Gaussian, Kernel, WendlandC2};
 use crate::riemann::{RiemannError, RiemannSolver, StarState, State, Wave, WaveSpeeds};
+use approx::assert_relative_eq;
 use std::vec::Vec;
 
 // ---------------------------------------------------------------------------------------------
@@ -167,7 +168,7 @@ fn run<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
             }
             let f = scheme.force(kernel, &side(i), &side(j), &pair).expect("force pass");
             scale.0 += f.dv_dt.norm();
-            scale.1 += f.du_dt.abs();
+            scale.1 += f.du_dt.abs() + f.du_pair.abs();
             scale.2 += particles[i].velocity.dot(f.dv_dt).abs();
             acc.accumulate(&f);
         }
@@ -200,6 +201,7 @@ fn check_force_pair<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
                 scheme.force(kernel, &side(j), &side(i), &pair.reversed()).expect("force j"),
             );
             assert_eq!(both, alone, "{} pair ({i}, {j})", S::NAME);
+            assert_eq!(both.0.du_pair, both.1.du_pair, "{} pair ({i}, {j}): the pair heating is one number", S::NAME);
             checked += 1;
         }
     }
@@ -224,7 +226,8 @@ fn check_conservation<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>
         let m = p.mass.as_f64();
         momentum += f.dv_dt.cast::<f64>() * m;
         momentum_scale += m * s.0.as_f64();
-        energy += m * (p.velocity.cast::<f64>().dot(f.dv_dt.cast()) + f.du_dt.as_f64());
+        // The pair heating reaches both particles of each pair (Force::du_pair).
+        energy += m * (p.velocity.cast::<f64>().dot(f.dv_dt.cast()) + f.du_dt.as_f64() + f.du_pair.as_f64());
         energy_scale += m * (s.2.as_f64() + s.1.as_f64());
         assert!(f.dv_dt.is_finite() && f.du_dt.is_finite() && f.v_sig.is_finite());
     }
@@ -277,8 +280,10 @@ fn conservation_for_every_scheme<T: Real, const D: usize>(seed: u64) {
         for reconstruction in
             [Reconstruction::FirstOrder, Reconstruction::SECOND_ORDER, Reconstruction::SecondOrder { reach: 1.0 }]
         {
-            let s = Gdisph { gas: g, solver: Linearised, switch, reconstruction };
-            check_conservation::<T, D, _, _>(s, k, seed + 7);
+            for dissipation in Dissipation::ALL {
+                let s = Gdisph { gas: g, solver: Linearised, switch, reconstruction, dissipation };
+                check_conservation::<T, D, _, _>(s, k, seed + 7);
+            }
         }
     }
     // The library's solvers, whose p*_ij = p*_ji holds to round-off (mirror symmetry).
@@ -571,4 +576,49 @@ fn bad_particles_are_typed_errors() {
         Scheme::<f64, 1>::finish_density(&Ssph::new(g), &p, &empty),
         Err(SchemeError::NonPositiveDensity { .. })
     ));
+}
+
+// ---------------------------------------------------------------------------------------------
+// GDISPH's shared dissipation: the same pair momentum and energy, the heating split equally.
+
+#[test]
+fn shared_dissipation_keeps_each_pair_s_momentum_and_energy_and_gives_both_sides_one_heating() {
+    let g = gas::<f64>();
+    let k = CubicSpline;
+    let particles = random_particles::<f64, 3>(200, 77);
+    let per_side = Gdisph::new(g, Linearised);
+    let shared = Gdisph { dissipation: Dissipation::Shared, ..per_side };
+    let disph = Disph { gas: g, viscosity: Viscosity::off() };
+    assert!(!Scheme::<f64, 3>::heats_by_pairs(&per_side) && Scheme::<f64, 3>::heats_by_pairs(&shared));
+    let out = run(&per_side, &k, &particles, None, |_| {});
+    let side = |k: usize| Side { particle: &particles[k], derived: &out.derived[k], gradients: None };
+    let mut heated = 0;
+    for i in 0..particles.len() {
+        for j in i + 1..particles.len() {
+            let pair = separation(&particles[i], &particles[j], None);
+            if pair.r
+                >= Kernel::<f64, 3>::support_radius(&k, particles[i].h)
+                    .max(Kernel::<f64, 3>::support_radius(&k, particles[j].h))
+            {
+                continue;
+            }
+            let (a, b) = per_side.force_pair(&k, &side(i), &side(j), &pair).unwrap();
+            let (c, d) = shared.force_pair(&k, &side(i), &side(j), &pair).unwrap();
+            let (e, f) = disph.force_pair(&k, &side(i), &side(j), &pair).unwrap();
+            // Momentum is eq. 16's, bit for bit.
+            assert_eq!((a.dv_dt, b.dv_dt), (c.dv_dt, d.dv_dt));
+            // What each side keeps as a rate is DISPH's (at its own pressure, without viscosity).
+            assert_relative_eq!(c.du_dt, e.du_dt, max_relative = 1e-12, epsilon = 1e-12 * a.du_dt.abs());
+            assert_relative_eq!(d.du_dt, f.du_dt, max_relative = 1e-12, epsilon = 1e-12 * b.du_dt.abs());
+            // And the pair's total energy rate is eq. 15's.
+            let (m_i, m_j) = (particles[i].mass, particles[j].mass);
+            let per = m_i * a.du_dt + m_j * b.du_dt;
+            let sh = m_i * (c.du_dt + c.du_pair) + m_j * (d.du_dt + d.du_pair);
+            let scale = m_i * (a.du_dt.abs() + c.du_dt.abs() + c.du_pair.abs())
+                + m_j * (b.du_dt.abs() + d.du_dt.abs() + d.du_pair.abs());
+            assert_relative_eq!(per, sh, epsilon = 1e-12 * scale);
+            heated += (c.du_pair != 0.0) as usize;
+        }
+    }
+    assert!(heated > 100, "{heated} pairs heated");
 }

@@ -43,13 +43,42 @@ pub fn pair_force<T: Real, const D: usize>(
     // corrections are exactly zero for mass weights, which leaves F_i x_i x_j/m_i untouched.
     let p_i = p.i / (di.y * di.y);
     let p_j = p.j / (dj.y * dj.y);
-    let g_ij = dj.x * di.f_grad - j.particle.mass * di.grad_h_correction;
-    let g_ji = di.x * dj.f_grad - i.particle.mass * dj.grad_h_correction;
+    let (g_ij, g_ji) = grad_h_factors(i, j);
     let a_i = p_i * x_i_per_m * g_ij;
     let a_j = p_j * (dj.x / i.particle.mass) * g_ji;
     let dv_dt = -(grad_i * a_i + grad_j * a_j);
     let du_dt = a_i * (i.particle.velocity - j.particle.velocity).dot(grad_i);
     (dv_dt, du_dt)
+}
+
+/// (x_j f_ij, x_i f_ji) = (x_j F_i − m_j C_i, x_i F_j − m_i C_j) (Hopkins 2013; docs/equations.md §4.9).
+#[inline(always)]
+fn grad_h_factors<T: Real, const D: usize>(i: &Side<'_, T, D>, j: &Side<'_, T, D>) -> (T, T) {
+    let (di, dj) = (i.derived, j.derived);
+    (
+        dj.x * di.f_grad - j.particle.mass * di.grad_h_correction,
+        di.x * dj.f_grad - i.particle.mass * dj.grad_h_correction,
+    )
+}
+
+/// The energy rates of the two sides' own terms, (du_i/dt from the h_i term with P̃_i = `p.i`,
+/// du_j/dt from the h_j term with P̃_j = `p.j`): the `du_dt` of [`pair_force`] for each side of
+/// the pair, linear in its pressure, so that a pressure difference (p*_ij − P_i) gives the part
+/// of a side's heating that the Riemann pressure adds to DISPH's.
+#[inline(always)]
+pub fn own_term_energy_rates<T: Real, const D: usize>(
+    i: &Side<'_, T, D>,
+    j: &Side<'_, T, D>,
+    (grad_i, grad_j): (Vector<T, D>, Vector<T, D>),
+    p: PairPressures<T>,
+) -> (T, T) {
+    let (di, dj) = (i.derived, j.derived);
+    let (g_ij, g_ji) = grad_h_factors(i, j);
+    let v_ij = i.particle.velocity - j.particle.velocity;
+    // j's own term is ∇_j W_ji(h_j)·v_ji = ∇_i W_ij(h_j)·v_ij.
+    let du_i = p.i / (di.y * di.y) * (di.x / i.particle.mass) * g_ij * v_ij.dot(grad_i);
+    let du_j = p.j / (dj.y * dj.y) * (dj.x / j.particle.mass) * g_ji * v_ij.dot(grad_j);
+    (du_i, du_j)
 }
 
 /// The switched pressure F p* + (1 − F) P of Yuasa & Mori 2023 eqs. 17–18 and 40, written so that F = 1

@@ -42,7 +42,13 @@ impl<T: Real, const D: usize> Concrete<T, D> for Prepared<Gdisph<T, AnySolver<T>
         macro_rules! with {
             ($solver:expr) => {
                 visitor.visit(&Prepared {
-                    scheme: Gdisph { gas: g.gas, solver: $solver, switch: g.switch, reconstruction: g.reconstruction },
+                    scheme: Gdisph {
+                        gas: g.gas,
+                        solver: $solver,
+                        switch: g.switch,
+                        reconstruction: g.reconstruction,
+                        dissipation: g.dissipation,
+                    },
                     kernel: self.kernel,
                 })
             };
