@@ -8,7 +8,7 @@ use gdisph_driver::run::{Frame, Initial, Progress, RunError, RunSpec, Summary, r
 use gdisph_driver::{Defaults, RunConfig, SmoothingLength};
 use gdisph_kernel::kernels::KernelKind;
 use gdisph_kernel::riemann::SolverKind;
-use gdisph_kernel::schemes::{Dissipation, Reconstruction, SchemeKind, SchemeOptions};
+use gdisph_kernel::schemes::{Reconstruction, SchemeKind, SchemeOptions};
 use gdisph_snapshot::WriteOptions;
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -58,10 +58,10 @@ pub struct SchemeArgs {
     /// default keeps part of the first-order dissipation (docs/results.md, "Defaults").
     #[arg(long, value_parser = args::positive, default_value_t = Reconstruction::DEFAULT_REACH)]
     pub reach: f64,
-    /// How GDISPH divides a pair's heating: per-side (each side's own Riemann term, Yuasa & Mori
-    /// 2023 eq. 15) or shared (equal parts per unit mass; docs/equations.md §4.6).
-    #[arg(long, value_parser = args::named::<Dissipation>, default_value_t = SchemeOptions::DEFAULT.dissipation)]
-    pub dissipation: Dissipation,
+    /// λ, the fraction of each GDISPH pair's Riemann heating that its two sides share equally
+    /// (docs/equations.md §4.6): 0 is Yuasa & Mori 2023 eq. 15, each side its own.
+    #[arg(long, value_parser = args::non_negative, default_value_t = SchemeOptions::DEFAULT.share)]
+    pub share: f64,
     /// α_AV of the artificial viscosity (SSPH, SSPH+AC, GDF, DISPH).
     #[arg(long, value_parser = args::non_negative, default_value_t = SchemeOptions::DEFAULT.alpha_av)]
     pub alpha_av: f64,
@@ -153,10 +153,11 @@ impl SchemeArgs {
         if self.beta.is_some() && self.scheme != SchemeKind::GdisphBalsara {
             return Err(CliError::input("--beta applies to the gdisph-balsara scheme only"));
         }
-        if self.dissipation != Dissipation::PerSide
-            && !matches!(self.scheme, SchemeKind::Gdisph | SchemeKind::GdisphBalsara)
-        {
-            return Err(CliError::input("--dissipation shared applies to the gdisph and gdisph-balsara schemes only"));
+        if self.share != 0.0 && !matches!(self.scheme, SchemeKind::Gdisph | SchemeKind::GdisphBalsara) {
+            return Err(CliError::input("--share applies to the gdisph and gdisph-balsara schemes only"));
+        }
+        if self.share > 1.0 {
+            return Err(CliError::input(format!("--share {:?} must lie in [0, 1]", self.share)));
         }
         if let Some(b) = self.beta
             && b > 1.0
@@ -183,7 +184,7 @@ impl SchemeArgs {
                     Reconstruction::SecondOrder { reach: self.reach }
                 },
                 beta: self.beta,
-                dissipation: self.dissipation,
+                share: self.share,
             },
             kernel: self.kernel.unwrap_or(RunSpec::default_kernel(self.scheme)),
             dim,

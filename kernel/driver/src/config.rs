@@ -29,13 +29,18 @@ impl Defaults {
     /// neighbour (Saitoh & Makino 2009).
     pub const MAX_BIN_GAP: u8 = 2;
     /// For a scheme that heats by pairs (docs/equations.md §7.8): an inactive particle whose
-    /// pair heating at one event exceeds this fraction of its u is woken into the bin of the
-    /// active partner that heated it, so that a cold particle entering a shock is compressed
-    /// when it is heated (SWIFT synchronises the particles that feedback heats the same way,
-    /// `timestep_sync`). The strong shock's L1 with time bins is 0.056 without it, 0.048 at
-    /// 10⁻², 0.034 at 10⁻³ and 0.0335 at 0, against 0.032 with one global step
-    /// (docs/results.md, "Defaults").
+    /// pair heating at one event exceeds this fraction of its u is woken to within
+    /// [`PAIR_HEAT_GAP`](Self::PAIR_HEAT_GAP) bins of the active partner that heated it, so that
+    /// a cold particle entering a shock is compressed when it is heated (SWIFT synchronises the
+    /// particles that feedback heats the same way, `timestep_sync`). The strong shock's L1 with
+    /// time bins (n = 400, η 1.05, share 0.8) is 0.051 without it, 0.051 at 10⁻², 0.034 at
+    /// 3·10⁻³ and 10⁻³, against 0.032 with one global step (docs/results.md, "Defaults").
     pub const PAIR_HEAT_SYNC: f64 = 1e-3;
+    /// See [`PAIR_HEAT_SYNC`](Self::PAIR_HEAT_SYNC): within one bin of the heater gives the
+    /// strong shock the same L1 as the heater's own bin (0.0338) and Sedov 32³ 16 % more
+    /// particle updates than without the wake-up instead of 29 %; two bins (the limiter's gap)
+    /// is no wake-up (0.051).
+    pub const PAIR_HEAT_GAP: u8 = 1;
 }
 
 /// Time-stepping and neighbour-search parameters.

@@ -315,7 +315,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         if !self.config.global_dt {
             let heated: Vec<(usize, u8)> = std::mem::take(&mut self.heated)
                 .into_iter()
-                .map(|(j, by)| (j as usize, self.p.steps[by as usize].bin))
+                .map(|(j, by)| (j as usize, self.p.steps[by as usize].bin.saturating_sub(Defaults::PAIR_HEAT_GAP)))
                 .collect();
             self.wake_neighbours(&active, &sums, heated);
         }
@@ -383,8 +383,8 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         let sync = T::lit(Defaults::PAIR_HEAT_SYNC);
         for (j, e, by) in pair_heat {
             // An inactive particle's pair heating joins its u at once: its prediction and its
-            // next kick start from u_half. Heated by more than a trace, it is woken into its
-            // heater's bin (see `Defaults::PAIR_HEAT_SYNC`).
+            // next kick start from u_half. Heated by more than a trace, it is woken to within
+            // `Defaults::PAIR_HEAT_GAP` bins of its heater (see `Defaults::PAIR_HEAT_SYNC`).
             let u = &mut self.p.steps[j as usize].u_half;
             if e.abs() > sync * *u {
                 heated.push((j, by));
@@ -507,8 +507,8 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
 
     /// The limiter's wake-ups: every neighbour of an active particle more than the allowed
     /// gap coarser has its step cut at the next tick of the allowed bin, and so has every
-    /// particle of `heated` (index, the bin of the active partner whose pair heated it) at the
-    /// next tick of that bin.
+    /// particle of `heated` (index, the bin allowed by the active partner whose pair heated it)
+    /// at the next tick of that bin.
     fn wake_neighbours(&mut self, active: &[u32], sums: &[ForceSum<T, D>], heated: Vec<(usize, u8)>) {
         let gap = self.config.max_bin_gap;
         let proposals: Vec<(usize, u8)> = active

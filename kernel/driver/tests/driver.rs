@@ -7,7 +7,7 @@
 use gdisph_driver::problems::{PressureEquilibrium, Problem, ShockTube};
 use gdisph_driver::run::{Frame, Precision, RunSpec, Summary, run};
 use gdisph_kernel::kernels::KernelKind;
-use gdisph_kernel::schemes::{Dissipation, SchemeKind};
+use gdisph_kernel::schemes::SchemeKind;
 
 fn spec(problem: Problem, scheme: SchemeKind, dim: usize, n: usize, t_end: f64) -> RunSpec {
     RunSpec { t_end, ..RunSpec::new(problem, scheme, dim, n) }
@@ -217,13 +217,13 @@ struct Shell {
     rho: (f64, f64),
 }
 
-fn post_shock_shell(eta: f64, dissipation: Dissipation) -> Shell {
+fn post_shock_shell(eta: f64, share: f64) -> Shell {
     use gdisph_kernel::IdealGas;
     use gdisph_kernel::riemann::{Exact, RiemannSolver, Side, State, Wave};
     let tube = ShockTube::strong_shock();
     let mut s = spec(Problem::ShockTube(tube), SchemeKind::Gdisph, 1, 400, tube.t_end);
     s.config.smoothing.eta = eta;
-    s.options.dissipation = dissipation;
+    s.options.share = share;
     let (_, frame) = run_to_end(&s);
     let gas = IdealGas::new(tube.gamma).unwrap();
     let [rho_l, v_l, p_l] = tube.left;
@@ -254,21 +254,21 @@ fn post_shock_shell(eta: f64, dissipation: Dissipation) -> Shell {
 /// η = 1.0 the alternation is as large as u itself (51 % at 1.05).
 #[test]
 fn the_default_eta_keeps_the_strong_shock_free_of_the_odd_even_mode() {
-    let default = post_shock_shell(gdisph_driver::config::Defaults::ETA, Dissipation::PerSide).alternation;
+    let default = post_shock_shell(gdisph_driver::config::Defaults::ETA, 0.0).alternation;
     assert!(default < 0.1, "alternation {default:.3} at the default η");
-    let thin = post_shock_shell(1.0, Dissipation::PerSide).alternation;
+    let thin = post_shock_shell(1.0, 0.0).alternation;
     assert!(thin > 0.5, "alternation {thin:.3} at η = 1.0: the measure misses the mode");
 }
 
-/// The shared dissipation removes the mode where the per-side form has it (η = 1.05: 0.4 %
-/// against 51 %), with time bins; and the pair heating's synchronisation
+/// The shared dissipation (λ = 0.8) removes the mode where the per-side form has it
+/// (η = 1.05: 0.1 % against 51 %), with time bins; and the pair-heat wake-up
 /// (`Defaults::PAIR_HEAT_SYNC`) keeps the shocked gas at its exact density: the shell's mean ρ
-/// is 0.2 % short of ρ*_R with it, 0.7 % short without it (heated before it is compressed, the
+/// is 0.1 % short of ρ*_R with it, 0.4 % short without it (heated before it is compressed, the
 /// gas gains entropy), and 0.04 % over with one global step.
 #[test]
 fn shared_dissipation_keeps_the_shell_smooth_and_at_its_density_in_time_bins() {
-    let shell = post_shock_shell(1.05, Dissipation::Shared);
+    let shell = post_shock_shell(1.05, 0.8);
     assert!(shell.alternation < 0.1, "alternation {:.3} with the shared dissipation", shell.alternation);
     let (rho, exact) = shell.rho;
-    assert!((rho / exact - 1.0).abs() < 4e-3, "shell density {rho:.4} against ρ*_R = {exact:.4}");
+    assert!((rho / exact - 1.0).abs() < 2e-3, "shell density {rho:.4} against ρ*_R = {exact:.4}");
 }

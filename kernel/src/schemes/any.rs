@@ -2,8 +2,8 @@
 //! implementing [`Scheme`] by dispatch), for drivers, command lines and the C interface.
 
 use super::{
-    DensitySum, Derived, Disph, Dissipation, Force, Gdf, Gdisph, Gsph, GsphEnergy, Pair, Particle, PressureSwitch,
-    Reconstruction, Scheme, SchemeError, Side, Ssph, SsphAc, Viscosity, Weight,
+    DensitySum, Derived, Disph, Force, Gdf, Gdisph, Gsph, GsphEnergy, Pair, Particle, PressureSwitch, Reconstruction,
+    Scheme, SchemeError, Side, Ssph, SsphAc, Viscosity, Weight,
 };
 use crate::kernels::Kernel;
 use crate::riemann::{AnySolver, SolverKind};
@@ -66,7 +66,7 @@ impl SchemeKind {
                     (_, Some(beta)) => PressureSwitch::Modified(T::lit(beta)),
                     (_, None) => PressureSwitch::Balsara,
                 };
-                let gdisph = Gdisph { gas, solver, switch, reconstruction, dissipation: options.dissipation };
+                let gdisph = Gdisph { gas, solver, switch, reconstruction, share: T::lit(options.share) };
                 if self == SchemeKind::Gdisph { AnyScheme::Gdisph(gdisph) } else { AnyScheme::GdisphBalsara(gdisph) }
             }
         }
@@ -92,8 +92,8 @@ pub struct SchemeOptions {
     /// β of the modified switch (Yuasa & Mori 2023 eq. 40) for `gdisph-balsara`; `None` is the plain
     /// Balsara switch (β = 1).
     pub beta: Option<f64>,
-    /// How GDISPH divides a pair's heating. Default [`Dissipation::PerSide`].
-    pub dissipation: Dissipation,
+    /// λ of GDISPH's shared dissipation ([`Gdisph::share`]). Default 0 (Yuasa & Mori 2023 eq. 15).
+    pub share: f64,
 }
 
 impl SchemeOptions {
@@ -106,7 +106,7 @@ impl SchemeOptions {
         solver: SolverKind::Pvrs,
         reconstruction: Reconstruction::SECOND_ORDER,
         beta: None,
-        dissipation: Dissipation::PerSide,
+        share: 0.0,
     };
 }
 

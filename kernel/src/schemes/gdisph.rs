@@ -21,28 +21,6 @@ pub enum PressureSwitch<T> {
     Modified(T),
 }
 
-crate::registry! {
-    /// How a GDISPH pair's heating beyond DISPH's is divided between its two particles.
-    ///
-    /// In Yuasa & Mori 2023 eq. 15 each side's energy equation carries its own term with p*_ij,
-    /// so side i gains Δ_i = du_i(p*_ij) − du_i(P_i) on top of DISPH's du_i(P_i). The pair's
-    /// dissipation is m_iΔ_i + m_jΔ_j; how it is split between the sides differs from an equal
-    /// share by an exchange first order in P_i − P_j, which behind a strong shock drives an
-    /// odd–even mode in u at η < 1.1 (docs/results.md, "Defaults").
-    #[derive(Default)]
-    pub enum Dissipation: "dissipation" {
-        /// Each side's own Δ (Yuasa & Mori 2023 eq. 15).
-        #[default]
-        PerSide = "per-side",
-        /// The pair's dissipation shared in equal parts per unit mass: both sides gain
-        /// (m_iΔ_i + m_jΔ_j)/(m_i + m_j) (docs/equations.md §4.6). It goes to
-        /// [`Force::du_pair`], so that a driver with time bins applies it to both sides over
-        /// the same interval ([`Scheme::heats_by_pairs`]), and `du_dt` is DISPH's. Momentum is
-        /// that of eq. 16 either way, and so is the pair's total energy rate.
-        Shared = "shared",
-    }
-}
-
 /// GDISPH: DISPH with the pressures replaced by the pair's Riemann pressure p*_ij,
 /// dU_i/dt = f_i Σ_j p*_ij U_i U_j/q_i² v_ij·∇_i W_ij(h_i) (Yuasa & Mori 2023 eq. 15),
 /// m_i dv_i/dt = −Σ_j [ f_i p*_ij U_i U_j/q_i² ∇_i W_ij(h_i) + f_j p*_ij U_i U_j/q_j² ∇_i W_ij(h_j) ]
@@ -74,20 +52,23 @@ pub struct Gdisph<T, S = crate::riemann::Pvrs> {
     pub switch: PressureSwitch<T>,
     /// First- or second-order Riemann states.
     pub reconstruction: Reconstruction,
-    /// Each side's own heating, or the pair's shared.
-    pub dissipation: Dissipation,
+    /// λ, the fraction of the pair's Riemann heating shared equally between its two sides
+    /// (docs/equations.md §4.6): side i keeps (1 − λ)Δ_i of its own Δ_i = du_i(p*_ij) − du_i(P_i)
+    /// and both sides gain λ(m_iΔ_i + m_jΔ_j)/(m_i + m_j), which goes to [`Force::du_pair`] so
+    /// that a driver with time bins applies it to both over the same interval
+    /// ([`Scheme::heats_by_pairs`]). 0 is Yuasa & Mori 2023 eq. 15. Momentum is eq. 16's and
+    /// the pair's energy rate eq. 15's for every λ. λ should lie in [0, 1].
+    ///
+    /// Why: the two sides' own Δ differ from an equal share by an exchange first order in
+    /// P_i − P_j, which behind a strong shock, where q changes 4600-fold across a pair, keeps an
+    /// odd–even mode in u at η < 1.1 (docs/results.md, "Defaults"). λ ≥ 0.7 removes it at η = 1.05.
+    pub share: T,
 }
 
 impl<T: Real, S: RiemannSolver<T>> Gdisph<T, S> {
     /// Plain first-order GDISPH with `solver`.
     pub fn new(gas: IdealGas<T>, solver: S) -> Self {
-        Self {
-            gas,
-            solver,
-            switch: PressureSwitch::Off,
-            reconstruction: Reconstruction::FirstOrder,
-            dissipation: Dissipation::PerSide,
-        }
+        Self { gas, solver, switch: PressureSwitch::Off, reconstruction: Reconstruction::FirstOrder, share: T::zero() }
     }
 
     /// The same scheme with `switch`.
@@ -112,7 +93,7 @@ impl<T: Real, const D: usize, S: RiemannSolver<T>> Scheme<T, D> for Gdisph<T, S>
     }
 
     fn heats_by_pairs(&self) -> bool {
-        self.dissipation == Dissipation::Shared
+        self.share != T::zero()
     }
 
     #[inline(always)]
@@ -150,8 +131,8 @@ impl<T: Real, const D: usize, S: RiemannSolver<T>> Scheme<T, D> for Gdisph<T, S>
 struct PairTerms<T, const D: usize> {
     v_sig: T,
     terms: Option<(PairPressures<T>, KernelGradients<T, D>)>,
-    /// With [`Dissipation::Shared`], P̃ − P of each side (the pressures of its Δ).
-    excess: Option<PairPressures<T>>,
+    /// With a shared fraction λ > 0, (λ, P̃ − P of each side: the pressures of its Δ).
+    excess: Option<(T, PairPressures<T>)>,
 }
 
 /// ∇_i W_ij(h_i) and ∇_i W_ij(h_j).
@@ -165,11 +146,11 @@ impl<T: Real, const D: usize> PairTerms<T, D> {
                 let (dv_dt, du_dt) = pair_force(i, j, grads, pressures);
                 let (du_dt, du_pair) = match self.excess {
                     None => (du_dt, T::zero()),
-                    Some(excess) => {
+                    Some((share, excess)) => {
                         let (m_i, m_j) = (i.particle.mass, j.particle.mass);
                         let (delta_i, delta_j) = own_term_energy_rates(i, j, grads, excess);
                         // Symmetric in i and j to the bit: both sides get the same number.
-                        (du_dt - delta_i, (m_i * delta_i + m_j * delta_j) / (m_i + m_j))
+                        (du_dt - share * delta_i, share * (m_i * delta_i + m_j * delta_j) / (m_i + m_j))
                     }
                 };
                 Force { dv_dt, du_dt, v_sig: self.v_sig, du_pair }
@@ -185,7 +166,7 @@ impl<T: Real, const D: usize> PairTerms<T, D> {
         Self {
             v_sig: self.v_sig,
             terms: self.terms.map(|(p, g)| (swap(p), (-g.1, -g.0))),
-            excess: self.excess.map(swap),
+            excess: self.excess.map(|(share, p)| (share, swap(p))),
         }
     }
 }
@@ -217,8 +198,8 @@ impl<T: Real, S: RiemannSolver<T>> Gdisph<T, S> {
             }
         };
         let grads = super::pair_gradients(kernel, i.particle.h, j.particle.h, pair);
-        let excess = (self.dissipation == Dissipation::Shared)
-            .then(|| PairPressures { i: pressures.i - di.pressure, j: pressures.j - dj.pressure });
+        let excess = (self.share != T::zero())
+            .then(|| (self.share, PairPressures { i: pressures.i - di.pressure, j: pressures.j - dj.pressure }));
         Ok(PairTerms { v_sig, terms: Some((pressures, grads)), excess })
     }
 }

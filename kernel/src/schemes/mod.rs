@@ -56,7 +56,7 @@ mod tests;
 pub use any::{AnyScheme, SchemeKind, SchemeOptions};
 pub use disph::Disph;
 pub use gdf::Gdf;
-pub use gdisph::{Dissipation, Gdisph, PressureSwitch};
+pub use gdisph::{Gdisph, PressureSwitch};
 pub use gsph::{Gsph, GsphEnergy};
 pub use reconstruction::{GradientSum, Gradients, Reconstruction};
 pub use ssph::Ssph;

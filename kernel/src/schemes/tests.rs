@@ -280,8 +280,8 @@ fn conservation_for_every_scheme<T: Real, const D: usize>(seed: u64) {
         for reconstruction in
             [Reconstruction::FirstOrder, Reconstruction::SECOND_ORDER, Reconstruction::SecondOrder { reach: 1.0 }]
         {
-            for dissipation in Dissipation::ALL {
-                let s = Gdisph { gas: g, solver: Linearised, switch, reconstruction, dissipation };
+            for share in [T::zero(), T::lit(0.8), T::one()] {
+                let s = Gdisph { gas: g, solver: Linearised, switch, reconstruction, share };
                 check_conservation::<T, D, _, _>(s, k, seed + 7);
             }
         }
@@ -587,7 +587,7 @@ fn shared_dissipation_keeps_each_pair_s_momentum_and_energy_and_gives_both_sides
     let k = CubicSpline;
     let particles = random_particles::<f64, 3>(200, 77);
     let per_side = Gdisph::new(g, Linearised);
-    let shared = Gdisph { dissipation: Dissipation::Shared, ..per_side };
+    let shared = Gdisph { share: 1.0, ..per_side };
     let disph = Disph { gas: g, viscosity: Viscosity::off() };
     assert!(!Scheme::<f64, 3>::heats_by_pairs(&per_side) && Scheme::<f64, 3>::heats_by_pairs(&shared));
     let out = run(&per_side, &k, &particles, None, |_| {});

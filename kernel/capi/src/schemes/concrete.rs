@@ -47,7 +47,7 @@ impl<T: Real, const D: usize> Concrete<T, D> for Prepared<Gdisph<T, AnySolver<T>
                         solver: $solver,
                         switch: g.switch,
                         reconstruction: g.reconstruction,
-                        dissipation: g.dissipation,
+                        share: g.share,
                     },
                     kernel: self.kernel,
                 })
