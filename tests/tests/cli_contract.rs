@@ -42,8 +42,7 @@ fn runs_of_invalid_problems_exit_2_naming_the_problem() {
         &["--global-dt", "--max-bin-gap"],
     );
     bad_input(&["run", "sod", "--scheme", "gdisph", "--max-bin-gap", "9", "--out", s(&out)], &["--max-bin-gap", "9"]);
-    // The shared dissipation is GDISPH's, and shares more than the whole.
-    bad_input(&["run", "sod", "--scheme", "ssph", "--share", "1", "--out", s(&out)], &["--share", "gdisph"]);
+    // A share of more than the whole.
     bad_input(&["run", "sod", "--scheme", "gdisph", "--share", "1.5", "--out", s(&out)], &["--share", "1.5", "[0, 1]"]);
 }
 

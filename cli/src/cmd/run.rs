@@ -59,7 +59,8 @@ pub struct SchemeArgs {
     #[arg(long, value_parser = args::positive, default_value_t = Reconstruction::DEFAULT_REACH)]
     pub reach: f64,
     /// λ, the fraction of each GDISPH pair's Riemann heating that its two sides share equally
-    /// (docs/equations.md §4.6): 0 is Yuasa & Mori 2023 eq. 15, each side its own.
+    /// (docs/equations.md §4.6): 0 is Yuasa & Mori 2023 eq. 15, each side its own (GDISPH only,
+    /// as the viscosity's α is for the others).
     #[arg(long, value_parser = args::non_negative, default_value_t = SchemeOptions::DEFAULT.share)]
     pub share: f64,
     /// α_AV of the artificial viscosity (SSPH, SSPH+AC, GDF, DISPH).
@@ -152,9 +153,6 @@ impl SchemeArgs {
         let problem = params.problem(name)?;
         if self.beta.is_some() && self.scheme != SchemeKind::GdisphBalsara {
             return Err(CliError::input("--beta applies to the gdisph-balsara scheme only"));
-        }
-        if self.share != 0.0 && !matches!(self.scheme, SchemeKind::Gdisph | SchemeKind::GdisphBalsara) {
-            return Err(CliError::input("--share applies to the gdisph and gdisph-balsara schemes only"));
         }
         if self.share > 1.0 {
             return Err(CliError::input(format!("--share {:?} must lie in [0, 1]", self.share)));

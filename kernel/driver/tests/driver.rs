@@ -49,6 +49,27 @@ fn every_scheme_conserves_energy_and_momentum_in_both_modes() {
     }
 }
 
+/// GDISPH's shared dissipation (docs/equations.md §4.6, §7.8): the pair heating is applied over
+/// [t − τ, t] at each evaluation instead of half on each side of t, so with one step for all the
+/// energy is conserved to that placement, not to round-off: the first half-step's heating and
+/// ½(τ_k − τ_{k+1}) of each event's (ΔE/E 2.7e-5 at λ = 0.8 here, 3.4e-5 at λ = 1). Momentum
+/// is eq. 16's and stays exact.
+#[test]
+fn the_shared_dissipation_conserves_momentum_exactly_and_energy_to_its_heating_s_placement() {
+    for scheme in [SchemeKind::Gdisph, SchemeKind::GdisphBalsara] {
+        for global in [false, true] {
+            let mut s = spec(Problem::ShockTube(ShockTube::sod()), scheme, 1, 100, 0.05);
+            s.config.global_dt = global;
+            s.options.share = 0.8;
+            let (summary, frame) = run_to_end(&s);
+            let bound = if global { 1e-4 } else { 1e-3 };
+            assert!(summary.energy_error.abs() < bound, "{scheme} global={global}: energy {:e}", summary.energy_error);
+            assert!(summary.momentum_error < 1e-12, "{scheme} global={global}: momentum {:e}", summary.momentum_error);
+            assert!(frame.snapshot.densities.iter().all(|r| r.is_finite() && *r > 0.0));
+        }
+    }
+}
+
 #[test]
 fn the_hierarchical_steps_save_work_and_agree_with_the_global_step() {
     let mut s = spec(Problem::ShockTube(ShockTube::sod()), SchemeKind::Gdisph, 1, 200, 0.1);
