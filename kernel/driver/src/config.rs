@@ -33,13 +33,12 @@ impl Defaults {
     /// [`PAIR_HEAT_GAP`](Self::PAIR_HEAT_GAP) bins of the active partner that heated it, so that
     /// a cold particle entering a shock is compressed when it is heated (SWIFT synchronises the
     /// particles that feedback heats the same way, `timestep_sync`). The strong shock's L1 with
-    /// time bins (n = 400, η 1.05, share 0.8) is 0.051 without it, 0.051 at 10⁻², 0.034 at
-    /// 3·10⁻³ and 10⁻³, against 0.032 with one global step (docs/results.md, "Defaults").
+    /// time bins (n = 400, η 1.05, λ 0.8) is 0.047 without it and 0.034 with it, against 0.032
+    /// with one global step (docs/results.md, "Defaults").
     pub const PAIR_HEAT_SYNC: f64 = 1e-3;
     /// See [`PAIR_HEAT_SYNC`](Self::PAIR_HEAT_SYNC): within one bin of the heater gives the
-    /// strong shock the same L1 as the heater's own bin (0.0338) and Sedov 32³ 16 % more
-    /// particle updates than without the wake-up instead of 29 %; two bins (the limiter's gap)
-    /// is no wake-up (0.051).
+    /// strong shock the L1 of the heater's own bin at fewer updates (Sedov 32³: 16 % more than
+    /// without the wake-up instead of 29 %); two bins, the limiter's gap, is no wake-up.
     pub const PAIR_HEAT_GAP: u8 = 1;
 }
 

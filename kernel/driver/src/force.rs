@@ -9,14 +9,14 @@
 //! and added after its own sum, in the senders' order, so that the result does not depend on
 //! the thread count.
 //!
-//! A scheme that [heats by pairs](Scheme::heats_by_pairs) has that heating applied as an
-//! amount, not a rate (docs/equations.md §7.8): each evaluated pair adds du_pair × τ_ij to
-//! the u of both its particles, the inactive partner's too, τ_ij the time since the pair was
-//! last evaluated (now − the later of the two steps' starts). Over any time both particles of
-//! a pair have then received the pair's heating for the same intervals, whatever their bins.
+//! A scheme that [heats by pairs](Scheme::heats_by_pairs) has every evaluated pair's heating
+//! listed, with the time since the pair was last evaluated (now − the later of the two steps'
+//! starts), for [`pair_heat::deliver`](crate::pair_heat::deliver) once the new bins are known
+//! (docs/equations.md §7.8).
 
 use crate::error::DriverError;
 use crate::neighbours::Neighbours;
+use crate::pair_heat::HeatedPair;
 use crate::state::{ActiveSlots, Particles};
 use crate::timeline::{Tick, TimeLine};
 use gdisph_kernel::Real;
@@ -35,13 +35,11 @@ pub struct ForceSum<T, const D: usize> {
     pub coarsest_neighbour: u8,
     /// Pair terms summed into `force` (a pair of two active particles gives one to each).
     pub pairs: u64,
-    /// The pairs' heating delivered at this event (per unit mass), Σ_j du_pair,ij τ_ij.
-    pub pair_heat: T,
 }
 
-/// The force pass's results: one sum per active particle, and the pairs' heating (per unit
-/// mass) delivered to inactive particles, in a deterministic order, to be added to their u.
-pub type ForcePass<T, const D: usize> = (Vec<ForceSum<T, D>>, Vec<(u32, T, u32)>);
+/// The force pass's results: one sum per active particle, and, for a scheme that heats by
+/// pairs, every evaluated pair's heating in a deterministic order.
+pub type ForcePass<T, const D: usize> = (Vec<ForceSum<T, D>>, Vec<HeatedPair<T>>);
 
 /// What tells the time each pair has gone unevaluated, for a scheme that heats by pairs.
 #[derive(Clone, Copy, Debug)]
@@ -84,16 +82,16 @@ pub fn force_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
     debug_assert!(active.windows(2).all(|w| w[0] < w[1]), "active particles in increasing order");
     let gradients = scheme.needs_gradients();
     let clock = clock.filter(|_| scheme.heats_by_pairs());
-    // τ_ij: both particles were active at the later of their steps' starts, and neither since.
-    let unevaluated = |i: usize, j: usize| match clock {
-        Some(e) => T::lit(e.line.interval(p.steps[i].t0.max(p.steps[j].t0), e.now)),
+    // Both particles were active at the later of their steps' starts, and neither since.
+    let half_before = |i: usize, j: usize| match clock {
+        Some(e) => T::lit(0.5 * e.line.interval(p.steps[i].t0.max(p.steps[j].t0), e.now)),
         None => T::zero(),
     };
     let mut sums = Vec::with_capacity(active.len());
-    let mut received = vec![(Force::<T, D>::default(), T::zero()); active.len()];
-    let mut to_inactive = Vec::new();
+    let mut received = vec![Force::<T, D>::default(); active.len()];
+    let mut heated = Vec::new();
     for chunk in active.chunks(CHUNK_PER_THREAD * rayon::current_num_threads()) {
-        type Own<T, const D: usize> = (ForceSum<T, D>, Vec<(usize, Force<T, D>, T)>, Vec<(u32, T, u32)>);
+        type Own<T, const D: usize> = (ForceSum<T, D>, Vec<(usize, Force<T, D>)>, Vec<HeatedPair<T>>);
         let own: Vec<Result<Own<T, D>, DriverError>> = chunk
             .par_iter()
             .map(|&i| {
@@ -104,7 +102,6 @@ pub fn force_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
                     finest_neighbour: 0,
                     coarsest_neighbour: u8::MAX,
                     pairs: 0,
-                    pair_heat: T::zero(),
                 };
                 let mut sent = Vec::new();
                 let mut given = Vec::new();
@@ -128,12 +125,10 @@ pub fn force_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
                     match result {
                         Ok((f, share)) => {
                             sum.force.accumulate(&f);
-                            let tau = if clock.is_some() { unevaluated(i, j) } else { T::zero() };
-                            sum.pair_heat += f.du_pair * tau;
-                            match share {
-                                Some((to, g)) => sent.push((to, g, g.du_pair * tau)),
-                                None if clock.is_some() => given.push((j as u32, f.du_pair * tau, i as u32)),
-                                None => {}
+                            sent.extend(share);
+                            if clock.is_some() {
+                                let half_before = half_before(i, j);
+                                given.push(HeatedPair { i: i as u32, j: j as u32, rate: f.du_pair, half_before });
                             }
                         }
                         Err(source) => error = Some(DriverError::Scheme { id: p.ids[i], source }),
@@ -148,16 +143,14 @@ pub fn force_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
         for r in own {
             let (sum, sent, given) = r?;
             sums.push(sum);
-            for (to, g, e) in sent {
-                received[to].0.accumulate(&g);
-                received[to].1 += e;
+            for (to, g) in sent {
+                received[to].accumulate(&g);
             }
-            to_inactive.extend(given);
+            heated.extend(given);
         }
     }
-    for (sum, (r, e)) in sums.iter_mut().zip(&received) {
+    for (sum, r) in sums.iter_mut().zip(&received) {
         sum.force.accumulate(r);
-        sum.pair_heat += *e;
     }
-    Ok((sums, to_inactive))
+    Ok((sums, heated))
 }

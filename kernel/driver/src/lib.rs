@@ -31,6 +31,7 @@ pub mod error;
 pub mod force;
 pub mod kick;
 pub mod neighbours;
+pub mod pair_heat;
 pub mod problems;
 pub mod run;
 pub mod simulation;

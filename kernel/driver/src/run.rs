@@ -79,8 +79,8 @@ pub const GIT_REVISION: &str = env!("GDISPH_GIT_REVISION");
 
 impl RunSpec {
     /// The run's description as snapshot metadata: the problem's parameters and `scheme`,
-    /// `kernel`, `solver`, `precision`, `dimension`, `n`, `eta`, `lattice`, the scheme options,
-    /// the time stepping (`time_stepping`, `courant` and, with bins, `max_bin_gap`), `code` and
+    /// `kernel`, `solver`, `precision`, `dimension`, `n`, `eta`, `lattice`, the scheme options
+    /// (GDISPH's with its `share`), the time stepping (`time_stepping`, `courant` and, with bins, `max_bin_gap`), `code` and
     /// `git_revision`.
     pub fn metadata(&self) -> Metadata {
         let mut m = self.problem.to_metadata();
@@ -122,6 +122,9 @@ impl RunSpec {
         }
         if let Some(beta) = self.options.beta {
             m.insert("beta".into(), MetaValue::F64(beta));
+        }
+        if matches!(self.scheme, SchemeKind::Gdisph | SchemeKind::GdisphBalsara) {
+            m.insert("share".into(), MetaValue::F64(self.options.share));
         }
         m
     }

@@ -16,13 +16,14 @@
 //! output time and never change the dynamics, so the final state is the same for any number
 //! of outputs.
 
-use crate::config::{Defaults, RunConfig};
+use crate::config::RunConfig;
 use crate::density::{HaloQuery, density_pass, gradient_pass, refresh_pass};
 use crate::domain::Domain;
 use crate::error::DriverError;
 use crate::force::{ForceSum, PairClock, force_pass};
 use crate::kick::{U_FLOOR, kick};
 use crate::neighbours::Neighbours;
+use crate::pair_heat::{HeatedPair, add_pair_heat, deliver};
 use crate::state::{ActiveSlots, Particles, Step};
 use crate::timeline::{Tick, TimeLine};
 use crate::timestep::{bin_at, wanted_dt, woken_end};
@@ -110,8 +111,8 @@ pub struct Simulation<T: Real, const D: usize, K, S> {
     line: TimeLine,
     /// The last event.
     now: Tick,
-    /// Inactive particles the last force pass heated by pairs, with their heaters.
-    heated: Vec<(u32, u32)>,
+    /// The pairs the last force pass heated, for `start_steps` to deliver (docs/equations.md §7.8).
+    heated: Vec<HeatedPair<T>>,
     /// The smallest u a kick or a prediction may leave.
     counters: Counters,
 }
@@ -311,12 +312,8 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         let start = Instant::now();
         let wanted = self.wanted(&active, &sums);
         let bins = self.choose_bins(&active, &sums, &wanted)?;
-        self.start_steps(&active, &sums, &bins)?;
+        let heated = self.start_steps(&active, &sums, &bins)?;
         if !self.config.global_dt {
-            let heated: Vec<(usize, u8)> = std::mem::take(&mut self.heated)
-                .into_iter()
-                .map(|(j, by)| (j as usize, self.p.steps[by as usize].bin.saturating_sub(Defaults::PAIR_HEAT_GAP)))
-                .collect();
             self.wake_neighbours(&active, &sums, heated);
         }
         self.counters.seconds_other += start.elapsed().as_secs_f64();
@@ -369,7 +366,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         let middle = Instant::now();
         self.counters.seconds_density += (middle - start).as_secs_f64();
         let clock = PairClock { line: &self.line, now: self.now };
-        let (sums, pair_heat) = force_pass(
+        let (sums, heated) = force_pass(
             &self.kernel,
             &self.scheme,
             &self.neighbours,
@@ -379,19 +376,6 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
             &slots,
             Some(clock),
         )?;
-        let mut heated = Vec::new();
-        let sync = T::lit(Defaults::PAIR_HEAT_SYNC);
-        for (j, e, by) in pair_heat {
-            // An inactive particle's pair heating joins its u at once: its prediction and its
-            // next kick start from u_half. Heated by more than a trace, it is woken to within
-            // `Defaults::PAIR_HEAT_GAP` bins of its heater (see `Defaults::PAIR_HEAT_SYNC`).
-            let u = &mut self.p.steps[j as usize].u_half;
-            if e.abs() > sync * *u {
-                heated.push((j, by));
-            }
-            let hit = add_pair_heat(u, e);
-            self.counters.cooling_floor_hits += hit as u64;
-        }
         self.heated = heated;
         self.counters.seconds_force += middle.elapsed().as_secs_f64();
         self.counters.steps += 1;
@@ -475,18 +459,30 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
             .collect()
     }
 
-    /// Ends the steps of `active` at now and starts their next ones in `bins`.
-    fn start_steps(&mut self, active: &[u32], sums: &[ForceSum<T, D>], bins: &[u8]) -> Result<(), DriverError> {
+    /// Ends the steps of `active` at now and starts their next ones in `bins`, with the pairs'
+    /// heating delivered; returns the inactive particles the pair heating wakes, with the bins
+    /// their heaters allow them.
+    fn start_steps(
+        &mut self,
+        active: &[u32],
+        sums: &[ForceSum<T, D>],
+        bins: &[u8],
+    ) -> Result<Vec<(usize, u8)>, DriverError> {
         let now = self.now;
         let end = self.line.end();
-        for ((&i, s), &b) in active.iter().zip(sums).zip(bins) {
+        let ends: Vec<Tick> = bins.iter().map(|&b| if now >= end { end } else { self.line.step_end(now, b) }).collect();
+        let heat = deliver(&std::mem::take(&mut self.heated), &mut self.p, &self.line, now, (active, bins, &ends));
+        self.counters.cooling_floor_hits += heat.floor_hits;
+        for (k, ((&i, s), &b)) in active.iter().zip(sums).zip(bins).enumerate() {
             let i = i as usize;
             let step = &mut self.p.steps[i];
             let tau = T::lit(self.line.interval(step.t0, now));
-            let t1 = if now >= end { end } else { self.line.step_end(now, b) };
+            let t1 = ends[k];
             let next_kick = T::lit(0.5 * self.line.interval(now, t1));
-            let pair_floor = add_pair_heat(&mut step.u_half, s.pair_heat);
+            let (before, after) = heat.active[k];
+            let before_floor = add_pair_heat(&mut step.u_half, before);
             let out = kick(step, &mut self.p.work[i], &s.force, tau, next_kick);
+            let pair_floor = before_floor | add_pair_heat(&mut step.u_half, after);
             step.t0 = now;
             step.t1 = t1;
             step.bin = b;
@@ -502,7 +498,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
                 });
             }
         }
-        Ok(())
+        Ok(heat.to_wake)
     }
 
     /// The limiter's wake-ups: every neighbour of an active particle more than the allowed
@@ -538,19 +534,6 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
             }
         }
     }
-}
-
-/// Adds a pair heating `e` (per unit mass) to `u`, holding u at [`U_FLOOR`] of its value
-/// at most, as a kick does; returns whether the floor held it.
-#[inline]
-fn add_pair_heat<T: Real>(u: &mut T, e: T) -> bool {
-    let floor = T::lit(U_FLOOR) * *u;
-    *u += e;
-    let hit = *u < floor;
-    if hit {
-        *u = floor;
-    }
-    hit
 }
 
 /// A particle's velocity, u, h and derived quantities predicted a time `tau` after its step

@@ -49,23 +49,23 @@ fn every_scheme_conserves_energy_and_momentum_in_both_modes() {
     }
 }
 
-/// GDISPH's shared dissipation (docs/equations.md §4.6, §7.8): the pair heating is applied over
-/// [t − τ, t] at each evaluation instead of half on each side of t, so with one step for all the
-/// energy is conserved to that placement, not to round-off: the first half-step's heating and
-/// ½(τ_k − τ_{k+1}) of each event's (ΔE/E 2.7e-5 at λ = 0.8 here, 3.4e-5 at λ = 1). Momentum
-/// is eq. 16's and stays exact.
+/// GDISPH's shared dissipation (docs/equations.md §4.6, §7.8): the pair heating is delivered
+/// with the kick's weights, so it conserves what the per-side form does, to the same bounds as
+/// `every_scheme_conserves_energy_and_momentum_in_both_modes` (one global step: 1e-15 measured).
 #[test]
-fn the_shared_dissipation_conserves_momentum_exactly_and_energy_to_its_heating_s_placement() {
+fn the_shared_dissipation_conserves_energy_and_momentum_in_both_modes() {
     for scheme in [SchemeKind::Gdisph, SchemeKind::GdisphBalsara] {
         for global in [false, true] {
             let mut s = spec(Problem::ShockTube(ShockTube::sod()), scheme, 1, 100, 0.05);
             s.config.global_dt = global;
             s.options.share = 0.8;
             let (summary, frame) = run_to_end(&s);
-            let bound = if global { 1e-4 } else { 1e-3 };
+            let bound = if global { 1e-12 } else { 1e-3 };
             assert!(summary.energy_error.abs() < bound, "{scheme} global={global}: energy {:e}", summary.energy_error);
-            assert!(summary.momentum_error < 1e-12, "{scheme} global={global}: momentum {:e}", summary.momentum_error);
+            assert!(summary.momentum_error < bound, "{scheme} global={global}: momentum {:e}", summary.momentum_error);
             assert!(frame.snapshot.densities.iter().all(|r| r.is_finite() && *r > 0.0));
+            // The snapshot says which form ran.
+            assert_eq!(frame.snapshot.metadata.get("share").and_then(|v| v.as_f64()), Some(0.8));
         }
     }
 }
@@ -234,16 +234,17 @@ fn gsph_case_3_2_runs_the_strong_shock_with_its_cooling_held() {
 /// relative to the shell's mean u: the exact profile gives 0, a clean run about 1 %.
 struct Shell {
     alternation: f64,
-    /// The shell's mean density and the exact one, ρ*_R.
-    rho: (f64, f64),
+    /// L1(ρ) against the exact solution over |x − x0| < 0.4, as `gdisph validate` takes it.
+    l1_rho: f64,
 }
 
-fn post_shock_shell(eta: f64, share: f64) -> Shell {
+fn post_shock_shell(eta: f64, share: f64, global_dt: bool) -> Shell {
     use gdisph_kernel::IdealGas;
-    use gdisph_kernel::riemann::{Exact, RiemannSolver, Side, State, Wave};
+    use gdisph_kernel::riemann::{Exact, RiemannSolver, Side, State, Wave, sample};
     let tube = ShockTube::strong_shock();
     let mut s = spec(Problem::ShockTube(tube), SchemeKind::Gdisph, 1, 400, tube.t_end);
     s.config.smoothing.eta = eta;
+    s.config.global_dt = global_dt;
     s.options.share = share;
     let (_, frame) = run_to_end(&s);
     let gas = IdealGas::new(tube.gamma).unwrap();
@@ -256,18 +257,23 @@ fn post_shock_shell(eta: f64, share: f64) -> Shell {
     let (contact, shock) = (tube.x0 + star.u * tube.t_end, tube.x0 + star.right_speeds.head * tube.t_end);
     let (lo, hi) = (contact + 0.2 * (shock - contact), shock - 0.2 * (shock - contact));
     let snap = &frame.snapshot;
-    let mut shell: Vec<(f64, f64, f64)> = (0..snap.positions.len())
+    let mut shell: Vec<(f64, f64)> = (0..snap.positions.len())
         .filter(|&k| snap.positions[k][0] > lo && snap.positions[k][0] < hi)
-        .map(|k| (snap.positions[k][0], snap.internal_energies[k], snap.densities[k]))
+        .map(|k| (snap.positions[k][0], snap.internal_energies[k]))
         .collect();
     shell.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let u: Vec<f64> = shell.iter().map(|&(_, u, _)| u).collect();
+    let u: Vec<f64> = shell.iter().map(|&(_, u)| u).collect();
     assert!(u.len() > 20, "only {} particles in the shell", u.len());
     let mean = u.iter().sum::<f64>() / u.len() as f64;
     let second: Vec<f64> = u.windows(3).map(|w| w[1] - 0.5 * (w[0] + w[2])).collect();
     let alternation = (second.iter().map(|d| d * d).sum::<f64>() / second.len() as f64).sqrt() / mean;
-    let rho = shell.iter().map(|&(_, _, r)| r).sum::<f64>() / shell.len() as f64;
-    Shell { alternation, rho: (rho, star.rho_right) }
+    let inside: Vec<(f64, f64)> = (0..snap.positions.len())
+        .filter(|&k| (snap.positions[k][0] - tube.x0).abs() < 0.4)
+        .map(|k| (snap.positions[k][0], snap.densities[k]))
+        .collect();
+    let exact = |x: f64| sample(&gas, &left, &right, &star, (x - tube.x0) / tube.t_end).rho;
+    let l1_rho = inside.iter().map(|&(x, r)| (r - exact(x)).abs()).sum::<f64>() / inside.len() as f64;
+    Shell { alternation, l1_rho }
 }
 
 /// The default η keeps GDISPH's post-shock shell free of the odd–even mode (4 % at n = 400;
@@ -275,21 +281,26 @@ fn post_shock_shell(eta: f64, share: f64) -> Shell {
 /// η = 1.0 the alternation is as large as u itself (51 % at 1.05).
 #[test]
 fn the_default_eta_keeps_the_strong_shock_free_of_the_odd_even_mode() {
-    let default = post_shock_shell(gdisph_driver::config::Defaults::ETA, 0.0).alternation;
+    let default = post_shock_shell(gdisph_driver::config::Defaults::ETA, 0.0, false).alternation;
     assert!(default < 0.1, "alternation {default:.3} at the default η");
-    let thin = post_shock_shell(1.0, 0.0).alternation;
+    let thin = post_shock_shell(1.0, 0.0, false).alternation;
     assert!(thin > 0.5, "alternation {thin:.3} at η = 1.0: the measure misses the mode");
 }
 
 /// The shared dissipation (λ = 0.8) removes the mode where the per-side form has it
-/// (η = 1.05: 0.1 % against 51 %), with time bins; and the pair-heat wake-up
-/// (`Defaults::PAIR_HEAT_SYNC`) keeps the shocked gas at its exact density: the shell's mean ρ
-/// is 0.1 % short of ρ*_R with it, 0.4 % short without it (heated before it is compressed, the
-/// gas gains entropy), and 0.04 % over with one global step.
+/// (η = 1.05: 0.3 % against 51 %), with time bins; and with the pair-heat wake-up
+/// (`Defaults::PAIR_HEAT_SYNC`) the time bins cost less than item 1's 10 % of the one-step L1
+/// (0.0340 against 0.0322; 0.047 without the wake-up: heated before it is compressed, the
+/// shocked gas lags).
 #[test]
-fn shared_dissipation_keeps_the_shell_smooth_and_at_its_density_in_time_bins() {
-    let shell = post_shock_shell(1.05, 0.8);
-    assert!(shell.alternation < 0.1, "alternation {:.3} with the shared dissipation", shell.alternation);
-    let (rho, exact) = shell.rho;
-    assert!((rho / exact - 1.0).abs() < 2e-3, "shell density {rho:.4} against ρ*_R = {exact:.4}");
+fn shared_dissipation_keeps_the_shell_smooth_and_its_accuracy_in_time_bins() {
+    let bins = post_shock_shell(1.05, 0.8, false);
+    assert!(bins.alternation < 0.1, "alternation {:.3} with the shared dissipation", bins.alternation);
+    let global = post_shock_shell(1.05, 0.8, true);
+    assert!(
+        bins.l1_rho < 1.1 * global.l1_rho,
+        "L1(ρ) {:.4} with time bins against {:.4} with one step",
+        bins.l1_rho,
+        global.l1_rho
+    );
 }
