@@ -41,7 +41,8 @@ pub struct ForceSum<T, const D: usize> {
 /// pairs, every evaluated pair's heating in a deterministic order.
 pub type ForcePass<T, const D: usize> = (Vec<ForceSum<T, D>>, Vec<HeatedPair<T>>);
 
-/// What tells the time each pair has gone unevaluated, for a scheme that heats by pairs.
+/// The event the force pass evaluates: it tells the time each pair has gone unevaluated, for a
+/// scheme that heats by pairs.
 #[derive(Clone, Copy, Debug)]
 pub struct PairClock<'a> {
     /// The time line.
@@ -66,8 +67,8 @@ pub fn side<T: Real, const D: usize>(p: &Particles<T, D>, k: usize, gradients: b
 const CHUNK_PER_THREAD: usize = 2048;
 
 /// The summed pair forces on every particle of `active` (in increasing index order, as the
-/// event loop makes it; `slots` its [`ActiveSlots`]), `supports` the current support radii;
-/// `clock` is needed when the scheme heats by pairs (without it no pair heating is applied).
+/// event loop makes it; `slots` its [`ActiveSlots`]), `supports` the current support radii, at
+/// the event `clock`.
 #[allow(clippy::too_many_arguments)]
 pub fn force_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
     kernel: &K,
@@ -77,16 +78,14 @@ pub fn force_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
     supports: &[T],
     active: &[u32],
     slots: &ActiveSlots,
-    clock: Option<PairClock<'_>>,
+    clock: PairClock<'_>,
 ) -> Result<ForcePass<T, D>, DriverError> {
     debug_assert!(active.windows(2).all(|w| w[0] < w[1]), "active particles in increasing order");
     let gradients = scheme.needs_gradients();
-    let clock = clock.filter(|_| scheme.heats_by_pairs());
+    let heats = scheme.heats_by_pairs();
     // Both particles were active at the later of their steps' starts, and neither since.
-    let half_before = |i: usize, j: usize| match clock {
-        Some(e) => T::lit(0.5 * e.line.interval(p.steps[i].t0.max(p.steps[j].t0), e.now)),
-        None => T::zero(),
-    };
+    let half_before =
+        |i: usize, j: usize| T::lit(0.5 * clock.line.interval(p.steps[i].t0.max(p.steps[j].t0), clock.now));
     let mut sums = Vec::with_capacity(active.len());
     let mut received = vec![Force::<T, D>::default(); active.len()];
     let mut heated = Vec::new();
@@ -126,7 +125,7 @@ pub fn force_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
                         Ok((f, share)) => {
                             sum.force.accumulate(&f);
                             sent.extend(share);
-                            if clock.is_some() {
+                            if heats {
                                 let half_before = half_before(i, j);
                                 given.push(HeatedPair { i: i as u32, j: j as u32, rate: f.du_pair, half_before });
                             }

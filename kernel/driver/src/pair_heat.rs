@@ -51,8 +51,11 @@ pub fn deliver<T: Real, const D: usize>(
     now: Tick,
     (active, bins, t1): (&[u32], &[u8], &[Tick]),
 ) -> Delivered<T> {
-    let slots = ActiveSlots::new(p.len(), active);
     let mut out = Delivered { active: vec![(T::zero(), T::zero()); active.len()], ..Delivered::default() };
+    if pairs.is_empty() {
+        return out;
+    }
+    let slots = ActiveSlots::new(p.len(), active);
     let sync = T::lit(Defaults::PAIR_HEAT_SYNC);
     for pair in pairs {
         let (i, j) = (pair.i as usize, pair.j as usize);

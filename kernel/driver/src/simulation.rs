@@ -366,16 +366,8 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         let middle = Instant::now();
         self.counters.seconds_density += (middle - start).as_secs_f64();
         let clock = PairClock { line: &self.line, now: self.now };
-        let (sums, heated) = force_pass(
-            &self.kernel,
-            &self.scheme,
-            &self.neighbours,
-            &self.p,
-            &self.supports,
-            active,
-            &slots,
-            Some(clock),
-        )?;
+        let (sums, heated) =
+            force_pass(&self.kernel, &self.scheme, &self.neighbours, &self.p, &self.supports, active, &slots, clock)?;
         self.heated = heated;
         self.counters.seconds_force += middle.elapsed().as_secs_f64();
         self.counters.steps += 1;
