@@ -126,11 +126,8 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
     }
 
     /// Appends to `out` every `(j, r_ij, |r_ij|)` that [`for_each_within`](Self::for_each_within)
-    /// visits, in the same order. Each candidate of a cell is written and kept or overwritten
-    /// by the next one (the count advances by the comparison), with no branch on whether it is
-    /// within the radius: about one candidate in six is, in 3D, so that branch would be
-    /// mispredicted for a sixth of the candidates or more. The norms are taken afterwards over
-    /// the kept ones, a loop the compiler vectorises.
+    /// visits, in the same order: [`gather_within_squared`](Self::gather_within_squared), then
+    /// the norms over the kept ones, a loop the compiler vectorises.
     #[inline]
     pub fn gather_within(
         &self,
@@ -140,9 +137,29 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
         drift: T,
         out: &mut Vec<(usize, Vector<T, D>, T)>,
     ) {
-        let radius2 = radius * radius;
         let first = out.len();
-        let mut n = first;
+        self.gather_within_squared(positions, x_i, radius, drift, out);
+        for c in &mut out[first..] {
+            c.2 = c.2.sqrt();
+        }
+    }
+
+    /// Appends to `out` every `(j, r_ij, |r_ij|²)` that [`for_each_within`](Self::for_each_within)
+    /// visits, in the same order. Each candidate of a cell is written and kept or overwritten
+    /// by the next one (the count advances by the comparison), with no branch on whether it is
+    /// within the radius: about one candidate in six is, in 3D, so that branch would be
+    /// mispredicted for a sixth of the candidates or more.
+    #[inline]
+    pub fn gather_within_squared(
+        &self,
+        positions: &[Vector<T, D>],
+        x_i: Vector<T, D>,
+        radius: T,
+        drift: T,
+        out: &mut Vec<(usize, Vector<T, D>, T)>,
+    ) {
+        let radius2 = radius * radius;
+        let mut n = out.len();
         self.for_each_cell(x_i, radius + drift, |range, image| {
             let offset = range.start;
             // Room for every candidate of the cell, so that the unconditional write is in
@@ -159,9 +176,6 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
             }
         });
         out.truncate(n);
-        for c in &mut out[first..] {
-            c.2 = c.2.sqrt();
-        }
     }
 
     /// Calls `f(range, image)` for every cell within `reach` of `x_i`, `range` the cell's

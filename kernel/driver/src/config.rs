@@ -16,11 +16,13 @@ impl Defaults {
     pub const COURANT: f64 = 0.4;
     /// C_a in dt ≤ C_a √(h/|a|).
     pub const FORCE_FACTOR: f64 = 0.3;
-    /// η in h = η (m/ρ)^{1/D}: 1.1 with the second-order states (SWIFT's Sod 0.00246 against
-    /// 0.00301 at 1.2; the cubic spline's 1D lattice density bias 3.9e-4 against 1.8e-3; 30 %
-    /// fewer pairs in 3D). Below 1.1 the strong shock's post-shock gas keeps an odd–even mode
-    /// in u under GDISPH and GSPH (docs/results.md, "Defaults").
-    pub const ETA: f64 = 1.1;
+    /// η in h = η (m/ρ)^{1/D}: 1.05 with GDISPH's shared dissipation (λ = 0.8, the
+    /// [`SchemeOptions`](gdisph_kernel::schemes::SchemeOptions) default): SWIFT's Sod 0.00224
+    /// against 0.00247 at 1.1 and 0.00239 at 1.08, the strong shock 0.034 against 0.038 at 1.1,
+    /// Sedov 32³'s shell peak 2.00 against 1.85. Below 1.1 the strong shock's post-shock gas
+    /// keeps an odd–even mode in u under GDISPH without the shared dissipation and under GSPH
+    /// (docs/results.md, "Defaults").
+    pub const ETA: f64 = 1.05;
     /// The relative tolerance of the smoothing-length solve.
     pub const H_TOLERANCE: f64 = 1e-4;
     /// The smoothing-length solve's iteration cap.

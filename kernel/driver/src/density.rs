@@ -15,6 +15,10 @@ use rayon::prelude::*;
 /// grows beyond it gathers again, 1.5 times wider.
 const GATHER_FACTOR: f64 = 1.25;
 
+/// The active particles one task solves in turn: their results share one allocation (one per
+/// particle cost 2 % of a Sedov run), and pieces this small still balance the load.
+const PIECE: usize = 32;
+
 /// A worker's reused buffers: the candidate neighbours (index, r_ij, r) and their (m_j, r).
 type Buffers<T, const D: usize> = (Vec<(usize, Vector<T, D>, T)>, Vec<(T, T)>);
 
@@ -63,84 +67,91 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
 ) -> Result<Vec<u32>, DriverError> {
     let limit = T::lit(0.5 * 0.999_999) * neighbours.domain().smallest_periodic_size();
     let weight = scheme.weight();
-    type Solved3<T> = (T, Derived<T>, Vec<u32>);
-    let results: Vec<Result<Solved3<T>, DriverError>> = {
+    // Per piece of active particles: (h, derived) of each in order, and their halo partners.
+    type Piece<T> = (Vec<(T, Derived<T>)>, Vec<u32>);
+    let results: Vec<Result<Piece<T>, DriverError>> = {
         let (work, positions, ids) = (&p.work, &p.positions, &p.ids);
         let inactive = |q: &HaloQuery<'_, T>, j: usize| !q.active.is_active(j);
         active
-            .par_iter()
+            .par_chunks(PIECE)
             .map_init(
                 || (Vec::new(), Vec::new()),
-                |(candidates, masses): &mut Buffers<T, D>, &i| {
-                    let i = i as usize;
-                    let pi = &work[i];
-                    let mut reach = (kernel.support_radius(pi.h) * T::lit(GATHER_FACTOR)).min(limit);
-                    if halo.is_some() {
-                        // Also every small neighbour whose own support reaches i.
-                        reach = reach.max(neighbours.small_reach()).min(limit);
-                    }
-                    let h = loop {
-                        candidates.clear();
-                        neighbours.gather_into(positions, i, reach, candidates);
-                        masses.clear();
-                        masses.extend(candidates.iter().map(|&(j, _, r)| (work[j].mass, r)));
-                        match smoothing.solve(kernel, pi.mass, pi.h, masses, reach) {
-                            Solved::Converged { h, .. } => break h,
-                            Solved::OutOfReach if reach < limit => reach = (reach * T::lit(1.5)).min(limit),
-                            Solved::NotConverged { h } => {
-                                return Err(DriverError::SmoothingLength {
-                                    id: ids[i],
-                                    reason: format!(
-                                        "no convergence in {} iterations (last h = {:e})",
-                                        smoothing.max_iterations,
-                                        h.as_f64()
-                                    ),
-                                });
-                            }
-                            Solved::OutOfReach => {
-                                return Err(DriverError::SmoothingLength {
-                                    id: ids[i],
-                                    reason: "its support would exceed half the periodic box (too few neighbours)"
-                                        .into(),
-                                });
-                            }
+                |(candidates, masses): &mut Buffers<T, D>, piece| {
+                    let mut out: Piece<T> = (Vec::with_capacity(piece.len()), Vec::new());
+                    for &i in piece {
+                        let i = i as usize;
+                        let pi = &work[i];
+                        let mut reach = (kernel.support_radius(pi.h) * T::lit(GATHER_FACTOR)).min(limit);
+                        if halo.is_some() {
+                            // Also every small neighbour whose own support reaches i.
+                            reach = reach.max(neighbours.small_reach()).min(limit);
                         }
-                    };
-                    let me = Particle { h, ..*pi };
-                    let mut partners = Vec::new();
-                    if let Some(q) = halo {
-                        let support = kernel.support_radius(h);
-                        partners.extend(
-                            candidates
-                                .iter()
-                                .filter(|&&(j, _, r)| inactive(&q, j) && (r < support || r < q.supports[j]))
-                                .map(|&(j, _, _)| j as u32),
-                        );
-                        // The large ones beyond the gather radius.
-                        neighbours.for_each_large_reaching(positions, q.supports, i, reach, |j, _| {
-                            if inactive(&q, j) {
-                                partners.push(j as u32);
+                        let h = loop {
+                            candidates.clear();
+                            neighbours.gather_into(positions, i, reach, candidates);
+                            masses.clear();
+                            masses.extend(candidates.iter().map(|&(j, _, r)| (work[j].mass, r)));
+                            match smoothing.solve(kernel, pi.mass, pi.h, masses, reach) {
+                                Solved::Converged { h, .. } => break h,
+                                Solved::OutOfReach if reach < limit => reach = (reach * T::lit(1.5)).min(limit),
+                                Solved::NotConverged { h } => {
+                                    return Err(DriverError::SmoothingLength {
+                                        id: ids[i],
+                                        reason: format!(
+                                            "no convergence in {} iterations (last h = {:e})",
+                                            smoothing.max_iterations,
+                                            h.as_f64()
+                                        ),
+                                    });
+                                }
+                                Solved::OutOfReach => {
+                                    return Err(DriverError::SmoothingLength {
+                                        id: ids[i],
+                                        reason: "its support would exceed half the periodic box (too few neighbours)"
+                                            .into(),
+                                    });
+                                }
                             }
-                        });
+                        };
+                        let me = Particle { h, ..*pi };
+                        let partners = &mut out.1;
+                        if let Some(q) = halo {
+                            let support = kernel.support_radius(h);
+                            partners.extend(
+                                candidates
+                                    .iter()
+                                    .filter(|&&(j, _, r)| inactive(&q, j) && (r < support || r < q.supports[j]))
+                                    .map(|&(j, _, _)| j as u32),
+                            );
+                            // The large ones beyond the gather radius.
+                            neighbours.for_each_large_reaching(positions, q.supports, i, reach, |j, _| {
+                                if inactive(&q, j) {
+                                    partners.push(j as u32);
+                                }
+                            });
+                        }
+                        let mut sum = DensitySum::default();
+                        for &(j, d, r) in candidates.iter() {
+                            add_to_sum(kernel, weight, work, (i, &me), (j, &Pair { r_ij: d, r }), &mut sum);
+                        }
+                        let d = scheme
+                            .finish_density(&me, &sum)
+                            .map_err(|source| DriverError::Scheme { id: ids[i], source })?;
+                        out.0.push((h, d));
                     }
-                    let mut sum = DensitySum::default();
-                    for &(j, d, r) in candidates.iter() {
-                        add_to_sum(kernel, weight, work, (i, &me), (j, &Pair { r_ij: d, r }), &mut sum);
-                    }
-                    scheme
-                        .finish_density(&me, &sum)
-                        .map(|d| (h, d, partners))
-                        .map_err(|source| DriverError::Scheme { id: ids[i], source })
+                    Ok(out)
                 },
             )
             .collect()
     };
     let mut halo_set = Vec::new();
-    for (&i, r) in active.iter().zip(results) {
-        let (h, d, partners) = r?;
-        let i = i as usize;
-        p.work[i].h = h;
-        p.derived[i] = d;
+    let mut solved = active.iter();
+    for r in results {
+        let (piece, partners) = r?;
+        for ((h, d), &i) in piece.into_iter().zip(&mut solved) {
+            p.work[i as usize].h = h;
+            p.derived[i as usize] = d;
+        }
         halo_set.extend(partners);
     }
     halo_set.sort_unstable();
@@ -160,15 +171,17 @@ pub fn gradient_pass<T: Real, const D: usize, K: Kernel<T, D>>(
         let (work, derived, positions) = (&p.work, &p.derived, &p.positions);
         active
             .par_iter()
-            .map(|&i| {
+            .map_init(Vec::new, |candidates, &i| {
                 let i = i as usize;
                 let pi = &work[i];
                 let mut g = GradientSum::default();
-                neighbours.gather(positions, i, kernel.support_radius(pi.h), |j, d| {
+                candidates.clear();
+                neighbours.gather_into(positions, i, kernel.support_radius(pi.h), candidates);
+                for &(j, d, r) in candidates.iter() {
                     if j != i {
-                        g.add_neighbour(kernel, (pi, &derived[i]), (&work[j], &derived[j]), &Pair::new(d));
+                        g.add_neighbour(kernel, (pi, &derived[i]), (&work[j], &derived[j]), &Pair { r_ij: d, r });
                     }
-                });
+                }
                 g.finish()
             })
             .collect()
@@ -193,13 +206,16 @@ pub fn refresh_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
     let results: Vec<Result<Derived<T>, DriverError>> = {
         let (work, positions, ids) = (&p.work, &p.positions, &p.ids);
         set.par_iter()
-            .map(|&i| {
+            .map_init(Vec::new, |candidates, &i| {
                 let i = i as usize;
                 let me = &work[i];
                 let mut sum = DensitySum::default();
-                neighbours.gather(positions, i, kernel.support_radius(me.h), |j, d| {
-                    add_to_sum(kernel, weight, work, (i, me), (j, &Pair::new(d)), &mut sum);
-                });
+                // Gathered without a branch per candidate, as the h solve's are.
+                candidates.clear();
+                neighbours.gather_into(positions, i, kernel.support_radius(me.h), candidates);
+                for &(j, d, r) in candidates.iter() {
+                    add_to_sum(kernel, weight, work, (i, me), (j, &Pair { r_ij: d, r }), &mut sum);
+                }
                 scheme.finish_density(me, &sum).map_err(|source| DriverError::Scheme { id: ids[i], source })
             })
             .collect()

@@ -19,9 +19,9 @@ use crate::neighbours::Neighbours;
 use crate::pair_heat::HeatedPair;
 use crate::state::{ActiveSlots, Particles};
 use crate::timeline::{Tick, TimeLine};
-use gdisph_kernel::Real;
 use gdisph_kernel::kernels::Kernel;
 use gdisph_kernel::schemes::{Force, Pair, Scheme, Side};
+use gdisph_kernel::{Real, Vector};
 use rayon::prelude::*;
 
 /// One active particle's force-pass result.
@@ -66,6 +66,18 @@ pub fn side<T: Real, const D: usize>(p: &Particles<T, D>, k: usize, gradients: b
 /// to a few MB per thread while leaving each chunk enough work for every thread.
 const CHUNK_PER_THREAD: usize = 2048;
 
+/// The active particles one task sums in turn, into one set of buffers: a buffer per particle
+/// cost a dozen allocations per update as the shares grew (5 % of a Sedov run), while pieces
+/// this small still balance the load of a chunk across the threads.
+const PIECE: usize = 32;
+
+/// A worker's reused buffer of candidate neighbours (index, r_ij, |r_ij|²).
+type Candidates<T, const D: usize> = Vec<(usize, Vector<T, D>, T)>;
+
+/// One piece's results: the sums of its particles in order, the shares sent back to active
+/// partners (slot, force) and the pair heatings.
+type Piece<T, const D: usize> = (Vec<ForceSum<T, D>>, Vec<(usize, Force<T, D>)>, Vec<HeatedPair<T>>);
+
 /// The summed pair forces on every particle of `active` (in increasing index order, as the
 /// event loop makes it; `slots` its [`ActiveSlots`]), `supports` the current support radii, at
 /// the event `clock`.
@@ -89,59 +101,60 @@ pub fn force_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
     let mut sums = Vec::with_capacity(active.len());
     let mut received = vec![Force::<T, D>::default(); active.len()];
     let mut heated = Vec::new();
-    for chunk in active.chunks(CHUNK_PER_THREAD * rayon::current_num_threads()) {
-        type Own<T, const D: usize> = (ForceSum<T, D>, Vec<(usize, Force<T, D>)>, Vec<HeatedPair<T>>);
-        let own: Vec<Result<Own<T, D>, DriverError>> = chunk
-            .par_iter()
-            .map(|&i| {
-                let i = i as usize;
-                let me = side(p, i, gradients);
-                let mut sum = ForceSum {
-                    force: Force { v_sig: p.derived[i].sound_speed, ..Force::default() },
-                    finest_neighbour: 0,
-                    coarsest_neighbour: u8::MAX,
-                    pairs: 0,
-                };
-                let mut sent = Vec::new();
-                let mut given = Vec::new();
-                let mut error = None;
-                neighbours.for_each_pair(&p.positions, supports, i, |j, d| {
-                    let b = p.steps[j].bin;
-                    sum.finest_neighbour = sum.finest_neighbour.max(b);
-                    sum.coarsest_neighbour = sum.coarsest_neighbour.min(b);
-                    sum.pairs += 1;
-                    let to = slots.slot(j);
-                    if error.is_some() || (to.is_some() && j < i) {
-                        // j, active and lower, evaluates this pair and sends i its share.
-                        return;
+    let one = |i: usize, candidates: &mut Candidates<T, D>, (sums, sent, given): &mut Piece<T, D>| {
+        let me = side(p, i, gradients);
+        let mut sum = ForceSum {
+            force: Force { v_sig: p.derived[i].sound_speed, ..Force::default() },
+            finest_neighbour: 0,
+            coarsest_neighbour: u8::MAX,
+            pairs: 0,
+        };
+        let mut error = None;
+        neighbours.for_each_pair_buffered(&p.positions, supports, i, candidates, |j, d| {
+            let b = p.steps[j].bin;
+            sum.finest_neighbour = sum.finest_neighbour.max(b);
+            sum.coarsest_neighbour = sum.coarsest_neighbour.min(b);
+            sum.pairs += 1;
+            let to = slots.slot(j);
+            if error.is_some() || (to.is_some() && j < i) {
+                // j, active and lower, evaluates this pair and sends i its share.
+                return;
+            }
+            let pair = Pair::new(d);
+            let them = side(p, j, gradients);
+            let result = match to {
+                None => scheme.force(kernel, &me, &them, &pair).map(|f| (f, None)),
+                Some(to) => scheme.force_pair(kernel, &me, &them, &pair).map(|(f, g)| (f, Some((to, g)))),
+            };
+            match result {
+                Ok((f, share)) => {
+                    sum.force.accumulate(&f);
+                    sent.extend(share);
+                    if heats {
+                        let half_before = half_before(i, j);
+                        given.push(HeatedPair { i: i as u32, j: j as u32, rate: f.du_pair, half_before });
                     }
-                    let pair = Pair::new(d);
-                    let them = side(p, j, gradients);
-                    let result = match to {
-                        None => scheme.force(kernel, &me, &them, &pair).map(|f| (f, None)),
-                        Some(to) => scheme.force_pair(kernel, &me, &them, &pair).map(|(f, g)| (f, Some((to, g)))),
-                    };
-                    match result {
-                        Ok((f, share)) => {
-                            sum.force.accumulate(&f);
-                            sent.extend(share);
-                            if heats {
-                                let half_before = half_before(i, j);
-                                given.push(HeatedPair { i: i as u32, j: j as u32, rate: f.du_pair, half_before });
-                            }
-                        }
-                        Err(source) => error = Some(DriverError::Scheme { id: p.ids[i], source }),
-                    }
-                });
-                match error {
-                    Some(e) => Err(e),
-                    None => Ok((sum, sent, given)),
                 }
+                Err(source) => error = Some(DriverError::Scheme { id: p.ids[i], source }),
+            }
+        });
+        sums.push(sum);
+        error.map_or(Ok(()), Err::<(), DriverError>)
+    };
+    for chunk in active.chunks(CHUNK_PER_THREAD * rayon::current_num_threads()) {
+        let pieces: Vec<Result<Piece<T, D>, DriverError>> = chunk
+            .par_chunks(PIECE)
+            .map_init(Vec::new, |candidates, piece| {
+                let mut out = (Vec::with_capacity(piece.len()), Vec::new(), Vec::new());
+                for &i in piece {
+                    one(i as usize, candidates, &mut out)?;
+                }
+                Ok(out)
             })
             .collect();
-        for r in own {
-            let (sum, sent, given) = r?;
-            sums.push(sum);
+        for r in pieces {
+            let (piece_sums, sent, given) = r?;
+            sums.extend(piece_sums);
             for (to, g) in sent {
                 received[to].accumulate(&g);
             }

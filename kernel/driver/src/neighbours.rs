@@ -170,18 +170,44 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
     ) {
         let w = self.grid.width();
         let h_i = supports[i];
-        let h2 = h_i * h_i;
         self.grid.for_each_within(positions, positions[i], h_i.max(w), self.drift, |j, d| {
-            if j == i {
-                return;
-            }
-            let r2 = d.norm2();
-            let h_j = supports[j];
-            if r2 < h2 || (h_j <= w && r2 < h_j * h_j) {
+            if j != i && Self::pairs(d.norm2(), h_i, supports[j], w) {
                 f(j, d);
             }
         });
         self.for_each_large_reaching(positions, supports, i, h_i, f);
+    }
+
+    /// [`for_each_pair`](Self::for_each_pair) in the same order, the candidates gathered first
+    /// into `buffer` without a branch per candidate ([`CellGrid::gather_within_squared`]): the hot
+    /// loops' form, where a mispredicted test for each of the 3^D cells' particles costs more
+    /// than the write.
+    #[inline]
+    pub fn for_each_pair_buffered(
+        &self,
+        positions: &[Vector<T, D>],
+        supports: &[T],
+        i: usize,
+        buffer: &mut Vec<(usize, Vector<T, D>, T)>,
+        mut f: impl FnMut(usize, Vector<T, D>),
+    ) {
+        let w = self.grid.width();
+        let h_i = supports[i];
+        buffer.clear();
+        self.grid.gather_within_squared(positions, positions[i], h_i.max(w), self.drift, buffer);
+        for &(j, d, r2) in buffer.iter() {
+            if j != i && Self::pairs(r2, h_i, supports[j], w) {
+                f(j, d);
+            }
+        }
+        self.for_each_large_reaching(positions, supports, i, h_i, f);
+    }
+
+    /// Whether j, at r² from i, pairs with i: within H_i, or small (H_j ≤ w, the rest are
+    /// listed by the large grid) and within H_j.
+    #[inline(always)]
+    fn pairs(r2: T, h_i: T, h_j: T, w: T) -> bool {
+        r2 < h_i * h_i || (h_j <= w && r2 < h_j * h_j)
     }
 }
 
@@ -204,6 +230,9 @@ mod tests {
         for i in 0..n {
             let mut found = Vec::new();
             nb.for_each_pair(&x, &h, i, |j, _| found.push(j));
+            let mut buffered = Vec::new();
+            nb.for_each_pair_buffered(&x, &h, i, &mut Vec::new(), |j, _| buffered.push(j));
+            assert_eq!(found, buffered, "particle {i}: the two forms in the same order");
             found.sort();
             let mut expected: Vec<usize> =
                 (0..n).filter(|&j| j != i && domain.minimum_image(x[i] - x[j]).norm() < h[i].max(h[j])).collect();

@@ -1,13 +1,14 @@
 //! The reference driver end to end: every scheme runs a short Sod problem and conserves
 //! momentum and energy to round-off in both time-stepping modes; results do not depend on the
 //! thread count; the pressure-equilibrium square stays at rest with DISPH and GDISPH; f32 runs
-//! compute in f32; the default η keeps the strong shock's post-shock shell free of the odd–even
-//! mode, and so does the shared dissipation with time bins.
+//! compute in f32; the defaults (η 1.05 with GDISPH's shared dissipation) keep the strong
+//! shock's post-shock shell free of the odd–even mode, and its time bins cost it less than 10 %
+//! of the one-step L1.
 
 use gdisph_driver::problems::{PressureEquilibrium, Problem, ShockTube};
 use gdisph_driver::run::{Frame, Precision, RunSpec, Summary, run};
 use gdisph_kernel::kernels::KernelKind;
-use gdisph_kernel::schemes::SchemeKind;
+use gdisph_kernel::schemes::{SchemeKind, SchemeOptions};
 
 fn spec(problem: Problem, scheme: SchemeKind, dim: usize, n: usize, t_end: f64) -> RunSpec {
     RunSpec { t_end, ..RunSpec::new(problem, scheme, dim, n) }
@@ -276,27 +277,27 @@ fn post_shock_shell(eta: f64, share: f64, global_dt: bool) -> Shell {
     Shell { alternation, l1_rho }
 }
 
-/// The default η keeps GDISPH's post-shock shell free of the odd–even mode (4 % at n = 400;
-/// 0.4 % at η = 1.12, 0.8 % at 1.2), and the measure does see the mode where it lives: at
-/// η = 1.0 the alternation is as large as u itself (51 % at 1.05).
+/// The defaults (η = 1.05, λ = 0.8) keep GDISPH's post-shock shell free of the odd–even mode
+/// (0.3 % at n = 400, with time bins), and the measure does see the mode where it lives: the
+/// per-side form (λ = 0) at the same η alternates by half of u itself (51 %).
 #[test]
-fn the_default_eta_keeps_the_strong_shock_free_of_the_odd_even_mode() {
-    let default = post_shock_shell(gdisph_driver::config::Defaults::ETA, 0.0, false).alternation;
-    assert!(default < 0.1, "alternation {default:.3} at the default η");
-    let thin = post_shock_shell(1.0, 0.0, false).alternation;
-    assert!(thin > 0.5, "alternation {thin:.3} at η = 1.0: the measure misses the mode");
+fn the_default_shared_dissipation_keeps_the_strong_shock_free_of_the_odd_even_mode() {
+    let eta = gdisph_driver::config::Defaults::ETA;
+    let default = post_shock_shell(eta, SchemeOptions::DEFAULT.share, false).alternation;
+    assert!(default < 0.1, "alternation {default:.3} with the defaults");
+    let per_side = post_shock_shell(eta, 0.0, false).alternation;
+    assert!(per_side > 0.3, "alternation {per_side:.3} at λ = 0: the measure misses the mode");
 }
 
-/// The shared dissipation (λ = 0.8) removes the mode where the per-side form has it
-/// (η = 1.05: 0.3 % against 51 %), with time bins; and with the pair-heat wake-up
-/// (`Defaults::PAIR_HEAT_SYNC`) the time bins cost less than item 1's 10 % of the one-step L1
-/// (0.0340 against 0.0322; 0.047 without the wake-up: heated before it is compressed, the
-/// shocked gas lags).
+/// With the pair-heat wake-up (`Defaults::PAIR_HEAT_SYNC`) the time bins cost the defaults'
+/// strong shock less than item 1's 10 % of the one-step L1 (0.0340 against 0.0322; 0.047
+/// without the wake-up: heated before it is compressed, the shocked gas lags).
 #[test]
-fn shared_dissipation_keeps_the_shell_smooth_and_its_accuracy_in_time_bins() {
-    let bins = post_shock_shell(1.05, 0.8, false);
-    assert!(bins.alternation < 0.1, "alternation {:.3} with the shared dissipation", bins.alternation);
-    let global = post_shock_shell(1.05, 0.8, true);
+fn time_bins_keep_the_strong_shock_s_one_step_accuracy_under_the_shared_dissipation() {
+    let (eta, share) = (gdisph_driver::config::Defaults::ETA, SchemeOptions::DEFAULT.share);
+    assert!(share > 0.0, "the default pairs heat");
+    let bins = post_shock_shell(eta, share, false);
+    let global = post_shock_shell(eta, share, true);
     assert!(
         bins.l1_rho < 1.1 * global.l1_rho,
         "L1(ρ) {:.4} with time bins against {:.4} with one step",

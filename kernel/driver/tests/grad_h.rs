@@ -76,7 +76,10 @@ fn density<S: Scheme<f64, 2>>(scheme: &S, grad_h: GradH, ps: &mut [Particle<f64,
 /// grad-h form `grad_h` for y = q.
 fn mismatch<S: Scheme<f64, 2>>(scheme: &S, grad_h: GradH) -> f64 {
     let base = particles();
-    let eps = 1e-5;
+    // Small: the centred difference's O(ε²) error has a large constant where a neighbour sits
+    // near the support's edge (the cubic spline's third derivative jumps at q = 1): 2.9e-6 at
+    // ε = 1e-5 with the default η of 1.05, 1e-7 at 2e-6, above the round-off of 1e-13/ε.
+    let eps = 2e-6;
     let y_at = |sign: f64| {
         let mut ps: Vec<Particle<f64, 2>> = base
             .iter()
@@ -112,8 +115,8 @@ fn mismatch<S: Scheme<f64, 2>>(scheme: &S, grad_h: GradH) -> f64 {
 fn the_energy_equation_is_the_work_of_the_solved_volume() {
     let gas = IdealGas::new(5.0 / 3.0).unwrap();
     let none = Viscosity { alpha: 0.0, beta: 0.0, balsara: false };
-    // Finite-difference error O(ε²) on an O(1) field, and the h solve to 1e-13: 1e-6 is far
-    // above both and far below the inconsistent form's O(0.1) error.
+    // Finite-difference error O(ε²) (1e-7 at the ε of `mismatch`), and the h solve to 1e-13:
+    // 1e-6 is above both and far below the inconsistent form's O(0.1) error.
     let ssph = mismatch(&Ssph { gas, viscosity: none }, GradH::Hopkins);
     assert!(ssph < 1e-6, "SSPH: {ssph:e}");
     let disph = mismatch(&Disph { gas, viscosity: none }, GradH::Hopkins);

@@ -92,7 +92,11 @@ pub struct SchemeOptions {
     /// β of the modified switch (Yuasa & Mori 2023 eq. 40) for `gdisph-balsara`; `None` is the plain
     /// Balsara switch (β = 1).
     pub beta: Option<f64>,
-    /// λ of GDISPH's shared dissipation ([`Gdisph::share`]). Default 0 (Yuasa & Mori 2023 eq. 15).
+    /// λ of GDISPH's shared dissipation ([`Gdisph::share`]). Default 0.8 (0 is Yuasa & Mori 2023
+    /// eq. 15): with η = 1.05 it removes the strong shock's odd–even mode in u from λ = 0.7 on
+    /// and gives the smallest L1 of the shock tubes (docs/results.md, "Defaults"). Its pair
+    /// heating needs a driver that applies [`Force::du_pair`](super::Force::du_pair) to both
+    /// sides ([`Scheme::heats_by_pairs`](super::Scheme::heats_by_pairs)); the C ABI builds λ = 0.
     pub share: f64,
 }
 
@@ -106,7 +110,7 @@ impl SchemeOptions {
         solver: SolverKind::Pvrs,
         reconstruction: Reconstruction::SECOND_ORDER,
         beta: None,
-        share: 0.0,
+        share: 0.8,
     };
 }
 

@@ -141,9 +141,12 @@ pub const RIEMANN: DefaultThresholds = DefaultThresholds { problem: "riemann", f
 /// The 3D Sedov–Taylor blast (n = 32, t = 0.05, every particle; u for r ≥ ½ r_s, see
 /// [`super::SEDOV_U_MIN_LAMBDA`]).
 ///
-/// Measured normalised L1 (ρ, |v|, p, u): SSPH 3.5e-2, 6.7e-2, 5.2e-2, 1.2e-2 (the default
-/// GDISPH run stops early in the driver, "particle became unphysical", so it has no measurement
-/// yet). Fractions 1.5 × SSPH's.
+/// Measured normalised L1 (ρ, |v|, p, u): SSPH 3.5e-2, 6.7e-2, 5.2e-2, 1.2e-2 when the
+/// fractions were set (1.5 × SSPH's; GDISPH then stopped early in the driver). With today's
+/// defaults: GDISPH 3.6e-2, 7.4e-2, 5.2e-2, 1.5e-2; SSPH 3.5e-2, 7.1e-2, 5.6e-2, 1.5e-2; GSPH
+/// 2.8e-2, 4.1e-2, 4.0e-2, 3.4e-3; DISPH 6.3e-2, 2.2e-1, 1.2e-1, 3.7e-2 fails. On SWIFT's IC
+/// (its deposit: E shared equally by the 56 central particles) GDISPH's u is 2.1e-2 and
+/// fails this set-up's fraction.
 pub const SEDOV: DefaultThresholds =
     DefaultThresholds { problem: "sedov", fractions: Thresholds::all(0.053, 0.1, 0.078, 0.018) };
 
