@@ -38,8 +38,9 @@ pub struct ForceSum<T, const D: usize> {
 }
 
 /// The force pass's results: one sum per active particle, and, for a scheme that heats by
-/// pairs, every evaluated pair's heating in a deterministic order.
-pub type ForcePass<T, const D: usize> = (Vec<ForceSum<T, D>>, Vec<HeatedPair<T>>);
+/// pairs, every evaluated pair's heating in a deterministic order, as the pieces listed them
+/// (not copied into one list: that copy was the pass's largest serial part).
+pub type ForcePass<T, const D: usize> = (Vec<ForceSum<T, D>>, Vec<Vec<HeatedPair<T>>>);
 
 /// The event the force pass evaluates: it tells the time each pair has gone unevaluated, for a
 /// scheme that heats by pairs.
@@ -158,7 +159,9 @@ pub fn force_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
             for (to, g) in sent {
                 received[to].accumulate(&g);
             }
-            heated.extend(given);
+            if !given.is_empty() {
+                heated.push(given);
+            }
         }
     }
     for (sum, r) in sums.iter_mut().zip(&received) {

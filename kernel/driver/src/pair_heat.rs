@@ -41,11 +41,11 @@ pub struct Delivered<T> {
     pub floor_hits: u64,
 }
 
-/// Delivers `pairs` at tick `now`: the active particles (`active`, with their new `bins` and
+/// Delivers `pairs` (in pieces, as the force pass listed them) at tick `now`: the active particles (`active`, with their new `bins` and
 /// step ends `t1`) get their heating in [`Delivered::active`]; an inactive partner's joins its u
 /// at once (its prediction and its next kick start from `u_half`).
 pub fn deliver<T: Real, const D: usize>(
-    pairs: &[HeatedPair<T>],
+    pairs: &[Vec<HeatedPair<T>>],
     p: &mut Particles<T, D>,
     line: &TimeLine,
     now: Tick,
@@ -57,7 +57,7 @@ pub fn deliver<T: Real, const D: usize>(
     }
     let slots = ActiveSlots::new(p.len(), active);
     let sync = T::lit(Defaults::PAIR_HEAT_SYNC);
-    for pair in pairs {
+    for pair in pairs.iter().flatten() {
         let (i, j) = (pair.i as usize, pair.j as usize);
         let Some(si) = slots.slot(i) else {
             debug_assert!(false, "the evaluating particle {i} is active");

@@ -112,7 +112,7 @@ pub struct Simulation<T: Real, const D: usize, K, S> {
     /// The last event.
     now: Tick,
     /// The pairs the last force pass heated, for `start_steps` to deliver (docs/equations.md §7.8).
-    heated: Vec<HeatedPair<T>>,
+    heated: Vec<Vec<HeatedPair<T>>>,
     /// The smallest u a kick or a prediction may leave.
     counters: Counters,
 }

@@ -96,7 +96,7 @@ pub struct SchemeOptions {
     /// eq. 15): with η = 1.05 it removes the strong shock's odd–even mode in u from λ = 0.7 on
     /// and gives the smallest L1 of the shock tubes (docs/results.md, "Defaults"). Its pair
     /// heating needs a driver that applies [`Force::du_pair`](super::Force::du_pair) to both
-    /// sides ([`Scheme::heats_by_pairs`](super::Scheme::heats_by_pairs)); the C ABI builds λ = 0.
+    /// sides ([`Scheme::heats_by_pairs`]); the C ABI builds λ = 0.
     pub share: f64,
 }
 
