@@ -41,21 +41,26 @@ pub struct Delivered<T> {
     pub floor_hits: u64,
 }
 
-/// Delivers `pairs` (in pieces, as the force pass listed them) at tick `now`: the active particles (`active`, with their new `bins` and
+impl<T: Real> Delivered<T> {
+    /// No heating for any of `active` particles.
+    pub fn nothing(active: usize) -> Self {
+        Self { active: vec![(T::zero(), T::zero()); active], ..Self::default() }
+    }
+}
+
+/// Delivers `pairs` (in pieces, as the force pass listed them, `slots` that pass's
+/// [`ActiveSlots`]) at tick `now`: the active particles (`active`, with their new `bins` and
 /// step ends `t1`) get their heating in [`Delivered::active`]; an inactive partner's joins its u
 /// at once (its prediction and its next kick start from `u_half`).
 pub fn deliver<T: Real, const D: usize>(
     pairs: &[Vec<HeatedPair<T>>],
+    slots: &ActiveSlots,
     p: &mut Particles<T, D>,
     line: &TimeLine,
     now: Tick,
     (active, bins, t1): (&[u32], &[u8], &[Tick]),
 ) -> Delivered<T> {
-    let mut out = Delivered { active: vec![(T::zero(), T::zero()); active.len()], ..Delivered::default() };
-    if pairs.is_empty() {
-        return out;
-    }
-    let slots = ActiveSlots::new(p.len(), active);
+    let mut out = Delivered::nothing(active.len());
     let sync = T::lit(Defaults::PAIR_HEAT_SYNC);
     for pair in pairs.iter().flatten() {
         let (i, j) = (pair.i as usize, pair.j as usize);

@@ -23,7 +23,7 @@ use crate::error::DriverError;
 use crate::force::{ForceSum, PairClock, force_pass};
 use crate::kick::{U_FLOOR, kick};
 use crate::neighbours::Neighbours;
-use crate::pair_heat::{HeatedPair, add_pair_heat, deliver};
+use crate::pair_heat::{Delivered, HeatedPair, add_pair_heat, deliver};
 use crate::state::{ActiveSlots, Particles, Step};
 use crate::timeline::{Tick, TimeLine};
 use crate::timestep::{bin_at, wanted_dt, woken_end};
@@ -111,8 +111,9 @@ pub struct Simulation<T: Real, const D: usize, K, S> {
     line: TimeLine,
     /// The last event.
     now: Tick,
-    /// The pairs the last force pass heated, for `start_steps` to deliver (docs/equations.md §7.8).
-    heated: Vec<Vec<HeatedPair<T>>>,
+    /// The pairs the last force pass heated, with that pass's active slots, for `start_steps`
+    /// to deliver (docs/equations.md §7.8); `None` when no pair heats.
+    heated: Option<(Vec<Vec<HeatedPair<T>>>, ActiveSlots)>,
     /// The smallest u a kick or a prediction may leave.
     counters: Counters,
 }
@@ -156,7 +157,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
             line: TimeLine::new(t_begin, t_end, f64::INFINITY),
             now: 0,
             counters: Counters { grid_builds: 1, ..Counters::default() },
-            heated: Vec::new(),
+            heated: None,
         };
         let all: Vec<u32> = (0..sim.p.len() as u32).collect();
         let sums = sim.evaluate(&all)?;
@@ -368,7 +369,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         let clock = PairClock { line: &self.line, now: self.now };
         let (sums, heated) =
             force_pass(&self.kernel, &self.scheme, &self.neighbours, &self.p, &self.supports, active, &slots, clock)?;
-        self.heated = heated;
+        self.heated = (!heated.is_empty()).then_some((heated, slots));
         self.counters.seconds_force += middle.elapsed().as_secs_f64();
         self.counters.steps += 1;
         self.counters.particle_updates += active.len() as u64;
@@ -463,7 +464,10 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         let now = self.now;
         let end = self.line.end();
         let ends: Vec<Tick> = bins.iter().map(|&b| if now >= end { end } else { self.line.step_end(now, b) }).collect();
-        let heat = deliver(&std::mem::take(&mut self.heated), &mut self.p, &self.line, now, (active, bins, &ends));
+        let heat = match self.heated.take() {
+            Some((pairs, slots)) => deliver(&pairs, &slots, &mut self.p, &self.line, now, (active, bins, &ends)),
+            None => Delivered::nothing(active.len()),
+        };
         self.counters.cooling_floor_hits += heat.floor_hits;
         for (k, ((&i, s), &b)) in active.iter().zip(sums).zip(bins).enumerate() {
             let i = i as usize;
