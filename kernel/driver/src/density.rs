@@ -139,6 +139,9 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
                             .map_err(|source| DriverError::Scheme { id: ids[i], source })?;
                         out.0.push((h, d));
                     }
+                    // Neighbouring active particles share most partners: sets, not lists, go on.
+                    out.1.sort_unstable();
+                    out.1.dedup();
                     Ok(out)
                 },
             )
@@ -154,7 +157,7 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
         }
         halo_set.extend(partners);
     }
-    halo_set.sort_unstable();
+    halo_set.par_sort_unstable();
     halo_set.dedup();
     Ok(halo_set)
 }

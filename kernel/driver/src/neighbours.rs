@@ -33,7 +33,9 @@ pub struct Neighbours<T, const D: usize> {
     built_at: Vec<Vector<T, D>>,
     /// The largest drift since the build (an upper bound).
     drift: T,
-    /// The particles with supports larger than a cell, and the largest support among them.
+    /// The particles with supports larger than a cell (in index order), their grid, and the
+    /// largest support among them.
+    large_members: Vec<u32>,
     large: SubGrid<T, D>,
     large_reach: T,
     /// Grid builds so far.
@@ -62,20 +64,27 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
             grid,
             built_at,
             drift: T::zero(),
+            large_members: Vec::new(),
             large: SubGrid::new(domain, &[], Vec::new(), width),
             large_reach: T::zero(),
             builds: 1,
         };
-        n.refresh_large(&n.built_at.clone(), &sorted_supports);
+        let large = n.large_of(&sorted_supports);
+        n.set_large(&n.built_at.clone(), &sorted_supports, large);
         (n, order)
     }
 
-    /// Whether the structures must be rebuilt for the current positions and supports (the
-    /// drift has been updated by [`update`](Self::update)).
-    pub fn stale(&self, supports: &[T]) -> bool {
+    /// The positions at the last build (in cell order), from which the drift is measured.
+    pub fn built_at(&self) -> &[Vector<T, D>] {
+        &self.built_at
+    }
+
+    /// Whether the structures must be rebuilt for the positions and supports last recorded
+    /// ([`update`](Self::update), [`record`](Self::record), [`resupport`](Self::resupport)).
+    pub fn stale(&self) -> bool {
         let w = self.grid.width();
-        let large = supports.par_iter().filter(|&&h| h > w).count();
-        self.drift > T::lit(DRIFT_FRACTION) * w || large as f64 > LARGE_FRACTION * supports.len() as f64
+        self.drift > T::lit(DRIFT_FRACTION) * w
+            || self.large_members.len() as f64 > LARGE_FRACTION * self.built_at.len() as f64
     }
 
     /// Records the particles' current `positions` (in cell order) and rebuilds the grid of
@@ -86,16 +95,52 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
             .zip(self.built_at.par_iter())
             .map(|(x, x0)| (*x - *x0).norm2())
             .reduce(T::zero, T::max);
-        self.drift = drift2.sqrt();
-        self.refresh_large(positions, supports);
+        let large = self.large_of(supports);
+        self.record(positions, supports, drift2, large);
     }
 
-    fn refresh_large(&mut self, positions: &[Vector<T, D>], supports: &[T]) {
+    /// [`update`](Self::update) from a sweep the caller made over every particle (fused with
+    /// its own work, so that an event reads the arrays once): `drift2` the largest squared
+    /// distance of `positions` from [`built_at`](Self::built_at), `large` the particles, in
+    /// index order, whose support exceeds [`small_reach`](Self::small_reach).
+    pub fn record(&mut self, positions: &[Vector<T, D>], supports: &[T], drift2: T, large: Vec<u32>) {
+        self.drift = drift2.sqrt();
+        self.set_large(positions, supports, large);
+    }
+
+    /// [`update`](Self::update) when only the supports of `changed` (in index order) have
+    /// changed since the last one, and no position: the large set is updated from theirs, in
+    /// O(changed + large) instead of O(N), with the same result.
+    pub fn resupport(&mut self, positions: &[Vector<T, D>], supports: &[T], changed: &[u32]) {
         let w = self.grid.width();
-        let members: Vec<u32> =
-            (0..supports.len() as u32).into_par_iter().filter(|&j| supports[j as usize] > w).collect();
-        self.large_reach = members.par_iter().map(|&j| supports[j as usize]).reduce(T::zero, T::max);
-        self.large = SubGrid::new(self.grid.domain(), positions, members, self.large_reach.max(w));
+        let old = core::mem::take(&mut self.large_members);
+        let mut large = Vec::with_capacity(old.len() + changed.len());
+        let mut k = 0;
+        for &c in changed {
+            while k < old.len() && old[k] < c {
+                large.push(old[k]);
+                k += 1;
+            }
+            k += usize::from(k < old.len() && old[k] == c);
+            if supports[c as usize] > w {
+                large.push(c);
+            }
+        }
+        large.extend_from_slice(&old[k..]);
+        self.set_large(positions, supports, large);
+    }
+
+    /// The particles, in index order, whose support exceeds the cells.
+    fn large_of(&self, supports: &[T]) -> Vec<u32> {
+        let w = self.grid.width();
+        (0..supports.len() as u32).into_par_iter().filter(|&j| supports[j as usize] > w).collect()
+    }
+
+    fn set_large(&mut self, positions: &[Vector<T, D>], supports: &[T], members: Vec<u32>) {
+        let w = self.grid.width();
+        self.large_reach = members.iter().map(|&j| supports[j as usize]).fold(T::zero(), T::max);
+        self.large = SubGrid::new(self.grid.domain(), positions, members.clone(), self.large_reach.max(w));
+        self.large_members = members;
     }
 
     /// The box.
@@ -214,6 +259,37 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn resupporting_a_few_particles_finds_the_large_set_a_full_update_finds() {
+        let domain = Domain { lo: Vector::splat(0.0), size: Vector::splat(1.0), periodic: [true; 2] };
+        let n = 500;
+        let positions: Vec<Vector<f64, 2>> =
+            (0..n).map(|k| Vector::new([(k as f64 * 0.618_034).fract(), (k as f64 * 0.414_214).fract()])).collect();
+        let mut supports: Vec<f64> = (0..n).map(|k| if k % 23 == 0 { 0.3 } else { 0.05 }).collect();
+        let (mut nb, order) = Neighbours::build(&domain, &positions, &supports);
+        let x: Vec<Vector<f64, 2>> = order.iter().map(|&i| positions[i as usize]).collect();
+        supports = order.iter().map(|&i| supports[i as usize]).collect();
+        let w = nb.small_reach();
+        // Some large ones shrink, some small ones grow, some change and stay what they were.
+        let changed: Vec<u32> = (0..n as u32).filter(|k| k % 7 == 0).collect();
+        for &k in &changed {
+            let h = &mut supports[k as usize];
+            *h = if *h > w {
+                0.5 * w
+            } else if k % 2 == 0 {
+                2.0 * w
+            } else {
+                0.9 * w
+            };
+        }
+        nb.resupport(&x, &supports, &changed);
+        let (resupported, reach) = (nb.large_members.clone(), nb.large_reach);
+        nb.update(&x, &supports);
+        assert!(resupported.len() > n / 23, "the grown ones joined");
+        assert_eq!(resupported, nb.large_members);
+        assert_eq!(reach, nb.large_reach);
+    }
 
     #[test]
     fn pairs_are_exactly_the_symmetric_brute_force_pairs() {

@@ -10,9 +10,10 @@
 
 use crate::config::Defaults;
 use crate::kick::U_FLOOR;
-use crate::state::{ActiveSlots, Particles};
+use crate::state::{ActiveSlots, Particles, Step};
 use crate::timeline::{Tick, TimeLine};
 use gdisph_kernel::Real;
+use rayon::prelude::*;
 
 /// One evaluated pair's heating: `i` is active (it evaluated the pair), `j` active or not.
 #[derive(Clone, Copy, Debug)]
@@ -48,10 +49,18 @@ impl<T: Real> Delivered<T> {
     }
 }
 
+/// Below this many heated pairs an event's delivery runs as one pass on one thread.
+const PARALLEL_PAIRS: usize = 1 << 14;
+
 /// Delivers `pairs` (in pieces, as the force pass listed them, `slots` that pass's
-/// [`ActiveSlots`]) at tick `now`: the active particles (`active`, with their new `bins` and
-/// step ends `t1`) get their heating in [`Delivered::active`]; an inactive partner's joins its u
-/// at once (its prediction and its next kick start from `u_half`).
+/// [`ActiveSlots`]) at tick `now`: the active particles (`active`, in index order, with their
+/// new `bins` and step ends `t1`) get their heating in [`Delivered::active`]; an inactive
+/// partner's joins its u at once (its prediction and its next kick start from `u_half`).
+///
+/// Every particle receives its pairs' heatings in the order of `pairs`, whatever the threads:
+/// the energies are computed in parallel over the pieces, then each thread adds those of the
+/// particles of one contiguous index range (its active slots are contiguous too), reading every
+/// pair and keeping its own, so the sums are the one-thread sums bit for bit.
 pub fn deliver<T: Real, const D: usize>(
     pairs: &[Vec<HeatedPair<T>>],
     slots: &ActiveSlots,
@@ -60,36 +69,130 @@ pub fn deliver<T: Real, const D: usize>(
     now: Tick,
     (active, bins, t1): (&[u32], &[u8], &[Tick]),
 ) -> Delivered<T> {
+    debug_assert!(active.windows(2).all(|w| w[0] < w[1]), "the active list is in index order");
     let mut out = Delivered::nothing(active.len());
-    let sync = T::lit(Defaults::PAIR_HEAT_SYNC);
-    for pair in pairs.iter().flatten() {
+    let total: usize = pairs.iter().map(Vec::len).sum();
+    let owners = rayon::current_num_threads().min(total / PARALLEL_PAIRS).max(1);
+    let steps = &mut p.steps;
+    let at = Clock { line, now, t1 };
+    if owners == 1 {
+        let mut owner = Owner::new(0, steps, &mut out.active, 0);
+        for pair in pairs.iter().flatten() {
+            if let Some(e) = at.energies(pair, slots, owner.steps) {
+                owner.add(pair, e, slots, bins);
+            }
+        }
+        (out.to_wake, out.floor_hits) = (owner.to_wake, owner.floor_hits);
+        return out;
+    }
+    let energies: Vec<Vec<Option<(T, T)>>> = {
+        let steps: &[Step<T, D>] = steps;
+        pairs.par_iter().map(|piece| piece.iter().map(|pair| at.energies(pair, slots, steps)).collect()).collect()
+    };
+    // Contiguous index ranges, and the active slots within each.
+    let n = steps.len();
+    let mut owned: Vec<Owner<'_, T, D>> = Vec::with_capacity(owners);
+    let (mut rest_steps, mut rest_active) = (&mut steps[..], &mut out.active[..]);
+    let (mut lo, mut s_lo) = (0, 0);
+    for k in 1..=owners {
+        let hi = n * k / owners;
+        let s_hi = active.partition_point(|&i| (i as usize) < hi);
+        let (a, b) = core::mem::take(&mut rest_steps).split_at_mut(hi - lo);
+        let (c, d) = core::mem::take(&mut rest_active).split_at_mut(s_hi - s_lo);
+        owned.push(Owner::new(lo, a, c, s_lo));
+        (rest_steps, rest_active, lo, s_lo) = (b, d, hi, s_hi);
+    }
+    owned.par_iter_mut().for_each(|owner| {
+        for (piece, e) in pairs.iter().zip(&energies) {
+            for (pair, e) in piece.iter().zip(e) {
+                if let Some(e) = *e {
+                    owner.add(pair, e, slots, bins);
+                }
+            }
+        }
+    });
+    for owner in owned {
+        out.to_wake.extend(owner.to_wake);
+        out.floor_hits += owner.floor_hits;
+    }
+    out
+}
+
+/// What a pair's energies depend on besides the pair.
+struct Clock<'a> {
+    line: &'a TimeLine,
+    now: Tick,
+    /// The active particles' new step ends, by slot.
+    t1: &'a [Tick],
+}
+
+impl Clock<'_> {
+    /// The pair's heating per unit mass before now (u̇_pair ½τ_before) and after it
+    /// (u̇_pair ½τ_after, to the earlier of the two step ends); `None` if the evaluating
+    /// particle is not active (never).
+    #[inline]
+    fn energies<T: Real, const D: usize>(
+        &self,
+        pair: &HeatedPair<T>,
+        slots: &ActiveSlots,
+        steps: &[Step<T, D>],
+    ) -> Option<(T, T)> {
         let (i, j) = (pair.i as usize, pair.j as usize);
         let Some(si) = slots.slot(i) else {
             debug_assert!(false, "the evaluating particle {i} is active");
-            continue;
+            return None;
         };
-        let sj = slots.slot(j);
-        let end_j = sj.map_or(p.steps[j].t1, |s| t1[s]);
-        let half_after = T::lit(0.5 * line.interval(now, t1[si].min(end_j)));
-        let (before, after) = (pair.rate * pair.half_before, pair.rate * half_after);
-        let mut add = |s: usize| {
-            out.active[s].0 += before;
-            out.active[s].1 += after;
-        };
-        add(si);
-        match sj {
-            Some(s) => add(s),
-            None => {
-                let e = before + after;
-                let u = &mut p.steps[j].u_half;
-                if e.abs() > sync * *u {
-                    out.to_wake.push((j, bins[si].saturating_sub(Defaults::PAIR_HEAT_GAP)));
+        let end_j = slots.slot(j).map_or(steps[j].t1, |s| self.t1[s]);
+        let half_after = T::lit(0.5 * self.line.interval(self.now, self.t1[si].min(end_j)));
+        Some((pair.rate * pair.half_before, pair.rate * half_after))
+    }
+}
+
+/// The particles of one index range `first..first + steps.len()` and their active slots
+/// `slot0..slot0 + active.len()`, receiving their pairs' heatings.
+struct Owner<'a, T, const D: usize> {
+    first: usize,
+    steps: &'a mut [Step<T, D>],
+    slot0: usize,
+    active: &'a mut [(T, T)],
+    to_wake: Vec<(usize, u8)>,
+    floor_hits: u64,
+}
+
+impl<'a, T: Real, const D: usize> Owner<'a, T, D> {
+    fn new(first: usize, steps: &'a mut [Step<T, D>], active: &'a mut [(T, T)], slot0: usize) -> Self {
+        Self { first, steps, slot0, active, to_wake: Vec::new(), floor_hits: 0 }
+    }
+
+    /// Adds the pair's energies `(before, after)` to those of its two particles that are this
+    /// range's.
+    #[inline]
+    fn add(&mut self, pair: &HeatedPair<T>, (before, after): (T, T), slots: &ActiveSlots, bins: &[u8]) {
+        let range = self.first..self.first + self.steps.len();
+        let (i, j) = (pair.i as usize, pair.j as usize);
+        let slot_i = || slots.slot(i).unwrap_or(0);
+        if range.contains(&i) {
+            let s = slot_i() - self.slot0;
+            self.active[s].0 += before;
+            self.active[s].1 += after;
+        }
+        if range.contains(&j) {
+            match slots.slot(j) {
+                Some(s) => {
+                    self.active[s - self.slot0].0 += before;
+                    self.active[s - self.slot0].1 += after;
                 }
-                out.floor_hits += add_pair_heat(u, e) as u64;
+                None => {
+                    let e = before + after;
+                    let u = &mut self.steps[j - self.first].u_half;
+                    if e.abs() > T::lit(Defaults::PAIR_HEAT_SYNC) * *u {
+                        self.to_wake.push((j, bins[slot_i()].saturating_sub(Defaults::PAIR_HEAT_GAP)));
+                    }
+                    self.floor_hits += add_pair_heat(u, e) as u64;
+                }
             }
         }
     }
-    out
 }
 
 /// Adds a pair heating `e` (per unit mass) to `u`, holding u at [`U_FLOOR`] of its value at
@@ -103,4 +206,76 @@ pub fn add_pair_heat<T: Real>(u: &mut T, e: T) -> bool {
         *u = floor;
     }
     hit
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use gdisph_kernel::Vector;
+    use gdisph_kernel::schemes::Particle;
+
+    /// A reproducible stream of numbers in [0, 1).
+    fn uniform(state: &mut u64) -> f64 {
+        *state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (*state >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    #[test]
+    fn two_threads_deliver_the_one_thread_heatings_bit_for_bit() {
+        let n = 3000;
+        let line = TimeLine::new(0.0, 1.0, 1e-3);
+        let now = 64 * TimeLine::ticks(10);
+        let mut seed = 7;
+        let particles: Vec<Particle<f64, 3>> = (0..n)
+            .map(|_| Particle { position: Vector::zero(), velocity: Vector::zero(), mass: 1.0, u: 1.0, h: 0.1 })
+            .collect();
+        let mut p = Particles::new(particles, (0..n as u64).collect(), false);
+        for s in &mut p.steps {
+            s.u_half = 0.5 + uniform(&mut seed);
+            s.t1 = now + TimeLine::ticks(6 + (uniform(&mut seed) * 4.0) as u8);
+        }
+        let active: Vec<u32> = (0..n as u32).filter(|_| uniform(&mut seed) < 0.3).collect();
+        let slots = ActiveSlots::new(n, &active);
+        let bins: Vec<u8> = active.iter().map(|_| 8 + (uniform(&mut seed) * 4.0) as u8).collect();
+        let ends: Vec<Tick> = bins.iter().map(|&b| line.step_end(now, b)).collect();
+        // Pieces of active evaluators with random partners, heatings of both signs, some large
+        // enough to wake their partner or to meet the floor.
+        let pairs: Vec<Vec<HeatedPair<f64>>> = active
+            .chunks(32)
+            .map(|piece| {
+                piece
+                    .iter()
+                    .flat_map(|&i| (0..40).map(move |k| (i, k)))
+                    .map(|(i, _)| HeatedPair {
+                        i,
+                        j: (uniform(&mut seed) * n as f64) as u32,
+                        rate: (uniform(&mut seed) - 0.45) * 200.0,
+                        half_before: uniform(&mut seed) * 1e-3,
+                    })
+                    .collect()
+            })
+            .collect();
+        assert!(pairs.iter().map(Vec::len).sum::<usize>() > 2 * PARALLEL_PAIRS);
+        let run = |threads: usize| {
+            let mut q = p.clone();
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+            let out = pool.install(|| deliver(&pairs, &slots, &mut q, &line, now, (&active, &bins, &ends)));
+            (out, q.steps.iter().map(|s| s.u_half.to_bits()).collect::<Vec<_>>())
+        };
+        let (one, u_one) = run(1);
+        let (two, u_two) = run(2);
+        assert_eq!(u_one, u_two, "the inactive partners' energies");
+        let bits = |d: &Delivered<f64>| d.active.iter().map(|(a, b)| (a.to_bits(), b.to_bits())).collect::<Vec<_>>();
+        assert_eq!(bits(&one), bits(&two), "the active particles' heatings");
+        assert_eq!(one.floor_hits, two.floor_hits);
+        assert!(one.floor_hits > 0 && !one.to_wake.is_empty(), "the test reaches the floor and wakes");
+        // Each particle's wake-ups in the same order (across particles the order may differ,
+        // and does not matter: each particle's bin is set by its own sequence).
+        let by_particle = |d: &Delivered<f64>| {
+            let mut w = d.to_wake.clone();
+            w.sort_by_key(|&(j, _)| j);
+            w
+        };
+        assert_eq!(by_particle(&one), by_particle(&two));
+    }
 }

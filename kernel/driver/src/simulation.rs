@@ -7,8 +7,10 @@
 //! active particles then get a density pass, a force pass against their neighbours' current
 //! states, the kicks that end their steps and start the next ones ([`crate::kick`]), new bins
 //! ([`crate::timestep`]) and the limiter's wake-ups. Only active particles are updated, as in
-//! SWIFT: the work per event is the active particles' plus an O(N) drift. With one bin for
-//! everybody (`global_dt`) this is exactly the KDK leapfrog, and momentum and energy are
+//! SWIFT: the work per event is the active particles' plus one O(N) sweep that drifts and
+//! predicts everybody and finds, on the way, the event's active set, the grid's drift and its
+//! large particles. With one bin for everybody (`global_dt`) this is exactly the KDK
+//! leapfrog, and momentum and energy are
 //! conserved to round-off (the pair terms are antisymmetric, the kicks total-energy updates).
 //! With individual bins each particle is kicked with its whole force at its own rate.
 //!
@@ -114,7 +116,8 @@ pub struct Simulation<T: Real, const D: usize, K, S> {
     /// The pairs the last force pass heated, with that pass's active slots, for `start_steps`
     /// to deliver (docs/equations.md §7.8); `None` when no pair heats.
     heated: Option<(Vec<Vec<HeatedPair<T>>>, ActiveSlots)>,
-    /// The smallest u a kick or a prediction may leave.
+    /// The next event's tick as the last event left the steps (`None`: not known, scan them).
+    next: Option<Tick>,
     counters: Counters,
 }
 
@@ -158,6 +161,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
             now: 0,
             counters: Counters { grid_builds: 1, ..Counters::default() },
             heated: None,
+            next: None,
         };
         let all: Vec<u32> = (0..sim.p.len() as u32).collect();
         let sums = sim.evaluate(&all)?;
@@ -271,7 +275,10 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
     }
 
     fn next_event(&self) -> Tick {
-        self.p.steps.par_iter().map(|s| s.t1).min().unwrap_or(self.line.end()).max(self.now + 1).min(self.line.end())
+        self.next
+            .unwrap_or_else(|| self.p.steps.par_iter().map(|s| s.t1).min().unwrap_or(self.line.end()))
+            .max(self.now + 1)
+            .min(self.line.end())
     }
 
     /// One event at tick `next`.
@@ -279,46 +286,79 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         let start = Instant::now();
         let dt = T::lit(self.line.interval(self.now, next));
         self.now = next;
-        let now_time = self.line.time(next);
-        // Drift and predict everybody.
-        let gas = *self.scheme.gas();
-        let weight = self.scheme.weight();
-        {
-            let line = &self.line;
-            let Particles { positions, work, derived, fresh, steps, .. } = &mut self.p;
-            positions
-                .par_iter_mut()
-                .zip(work.par_iter_mut())
-                .zip(derived.par_iter_mut())
-                .zip(fresh.par_iter().zip(steps.par_iter()))
-                .for_each(|(((x, w), d), (fresh, step))| {
-                    let tau = T::lit(now_time - line.time(step.t0));
-                    let (predicted, pd) = predict::<T, D>(step, w, fresh, tau, &gas, weight);
-                    *x += step.v_half * dt;
-                    *w = Particle { position: *x, ..predicted };
-                    *d = pd;
-                });
-        }
-        let kernel = &self.kernel;
-        self.supports.par_iter_mut().zip(self.p.work.par_iter()).for_each(|(s, w)| *s = kernel.support_radius(w.h));
-        self.neighbours.update(&self.p.positions, &self.supports);
-        if self.neighbours.stale(&self.supports) {
+        let sweep = self.drift_and_predict(next, dt);
+        self.neighbours.record(&self.p.positions, &self.supports, sweep.drift2, sweep.large);
+        let mut active = sweep.active;
+        if self.neighbours.stale() {
             self.rebuild_grid();
+            let steps = &self.p.steps;
+            active = (0..self.p.len() as u32).into_par_iter().filter(|&k| steps[k as usize].t1 == next).collect();
         }
-        let steps = &self.p.steps;
-        let active: Vec<u32> =
-            (0..self.p.len() as u32).into_par_iter().filter(|&k| steps[k as usize].t1 == next).collect();
         self.counters.seconds_other += start.elapsed().as_secs_f64();
         let sums = self.evaluate(&active)?;
         let start = Instant::now();
         let wanted = self.wanted(&active, &sums);
         let bins = self.choose_bins(&active, &sums, &wanted)?;
         let heated = self.start_steps(&active, &sums, &bins)?;
-        if !self.config.global_dt {
-            self.wake_neighbours(&active, &sums, heated);
-        }
+        let woken = if self.config.global_dt { Tick::MAX } else { self.wake_neighbours(&active, &sums, heated) };
+        let restarted = active.iter().map(|&i| self.p.steps[i as usize].t1).min().unwrap_or(Tick::MAX);
+        self.next = Some(sweep.next_other.min(restarted).min(woken));
         self.counters.seconds_other += start.elapsed().as_secs_f64();
         Ok(())
+    }
+
+    /// Drifts every particle by `dt` to the event at tick `next` and predicts its velocity,
+    /// energy, h, densities and support there, in one pass over the arrays that also finds
+    /// what the neighbour grid and the event need from all of them (a sweep over N particles
+    /// per event is memory-bound: reading the arrays once instead of six times is what keeps
+    /// the events of a few active particles cheap).
+    fn drift_and_predict(&mut self, next: Tick, dt: T) -> Sweep<T> {
+        const CHUNK: usize = 2048;
+        let gas = *self.scheme.gas();
+        let weight = self.scheme.weight();
+        let now_time = self.line.time(next);
+        let (line, kernel) = (&self.line, &self.kernel);
+        let width = self.neighbours.small_reach();
+        let built_at = self.neighbours.built_at();
+        let Particles { positions, work, derived, fresh, steps, .. } = &mut self.p;
+        let parts: Vec<Sweep<T>> = positions
+            .par_chunks_mut(CHUNK)
+            .zip(work.par_chunks_mut(CHUNK))
+            .zip(derived.par_chunks_mut(CHUNK))
+            .zip(self.supports.par_chunks_mut(CHUNK))
+            .zip(fresh.par_chunks(CHUNK).zip(steps.par_chunks(CHUNK)).zip(built_at.par_chunks(CHUNK)))
+            .enumerate()
+            .map(|(c, ((((x, w), d), h), ((fresh, steps), x0)))| {
+                let mut out = Sweep::<T>::empty();
+                for (k, step) in steps.iter().enumerate() {
+                    let index = (c * CHUNK + k) as u32;
+                    let tau = T::lit(now_time - line.time(step.t0));
+                    let (predicted, pd) = predict::<T, D>(step, &w[k], &fresh[k], tau, &gas, weight);
+                    x[k] += step.v_half * dt;
+                    w[k] = Particle { position: x[k], ..predicted };
+                    d[k] = pd;
+                    h[k] = kernel.support_radius(w[k].h);
+                    out.drift2 = out.drift2.max((x[k] - x0[k]).norm2());
+                    if h[k] > width {
+                        out.large.push(index);
+                    }
+                    if step.t1 == next {
+                        out.active.push(index);
+                    } else {
+                        out.next_other = out.next_other.min(step.t1);
+                    }
+                }
+                out
+            })
+            .collect();
+        let mut sweep = Sweep::<T>::empty();
+        for part in parts {
+            sweep.drift2 = sweep.drift2.max(part.drift2);
+            sweep.large.extend(part.large);
+            sweep.active.extend(part.active);
+            sweep.next_other = sweep.next_other.min(part.next_other);
+        }
+        sweep
     }
 
     fn rebuild_grid(&mut self) {
@@ -360,7 +400,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
             self.supports[i] = self.kernel.support_radius(self.p.work[i].h);
         }
         // Solved supports may have outgrown the cells.
-        self.neighbours.update(&self.p.positions, &self.supports);
+        self.neighbours.resupport(&self.p.positions, &self.supports, active);
         if self.scheme.needs_gradients() {
             gradient_pass(&self.kernel, &self.neighbours, &mut self.p, active);
         }
@@ -390,10 +430,18 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
 
     /// The next bins of `active`, from the steps they ask for.
     fn choose_bins(&self, active: &[u32], sums: &[ForceSum<T, D>], wanted: &[f64]) -> Result<Vec<u8>, DriverError> {
+        let chosen: Vec<Option<u8>> = sums
+            .par_iter()
+            .zip(wanted)
+            .map(|(s, &dt)| {
+                let neighbour = if self.config.global_dt { 0 } else { s.finest_neighbour };
+                bin_at(&self.line, &self.config, dt, self.now, neighbour)
+            })
+            .collect();
+        // The first particle, in the active list's order, whose step collapsed.
         let mut bins = Vec::with_capacity(active.len());
-        for ((&i, s), &dt) in active.iter().zip(sums).zip(wanted) {
-            let neighbour = if self.config.global_dt { 0 } else { s.finest_neighbour };
-            match bin_at(&self.line, &self.config, dt, self.now, neighbour) {
+        for ((&i, b), &dt) in active.iter().zip(chosen).zip(wanted) {
+            match b {
                 Some(b) => bins.push(b),
                 None => {
                     return Err(DriverError::TimeStepTooSmall { id: self.p.ids[i as usize], dt, time: self.time() });
@@ -500,8 +548,8 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
     /// The limiter's wake-ups: every neighbour of an active particle more than the allowed
     /// gap coarser has its step cut at the next tick of the allowed bin, and so has every
     /// particle of `heated` (index, the bin allowed by the active partner whose pair heated it)
-    /// at the next tick of that bin.
-    fn wake_neighbours(&mut self, active: &[u32], sums: &[ForceSum<T, D>], heated: Vec<(usize, u8)>) {
+    /// at the next tick of that bin. Returns the earliest step end it set (`Tick::MAX` if none).
+    fn wake_neighbours(&mut self, active: &[u32], sums: &[ForceSum<T, D>], heated: Vec<(usize, u8)>) -> Tick {
         let gap = self.config.max_bin_gap;
         let proposals: Vec<(usize, u8)> = active
             .par_iter()
@@ -518,17 +566,38 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
                 v
             })
             .collect();
+        let mut earliest = Tick::MAX;
         for (j, want) in proposals.into_iter().chain(heated) {
             let step = &mut self.p.steps[j];
             if step.bin < want && step.t1 > self.now {
                 let t1 = woken_end(&self.line, self.now, want, step.t1);
                 if t1 < step.t1 {
                     step.t1 = t1;
+                    earliest = earliest.min(t1);
                     self.counters.wake_ups += 1;
                 }
                 step.bin = want;
             }
         }
+        earliest
+    }
+}
+
+/// What [`Simulation::drift_and_predict`] finds besides the drifted and predicted particles.
+struct Sweep<T> {
+    /// The largest squared distance of a particle from where the grid was built.
+    drift2: T,
+    /// The particles whose support exceeds the grid's cells, in index order.
+    large: Vec<u32>,
+    /// The particles whose step ends at the event, in index order.
+    active: Vec<u32>,
+    /// The earliest step end among the others.
+    next_other: Tick,
+}
+
+impl<T: Real> Sweep<T> {
+    fn empty() -> Self {
+        Self { drift2: T::zero(), large: Vec::new(), active: Vec::new(), next_other: Tick::MAX }
     }
 }
 

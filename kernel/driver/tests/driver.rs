@@ -5,7 +5,7 @@
 //! shock's post-shock shell free of the odd–even mode, and its time bins cost it less than 10 %
 //! of the one-step L1.
 
-use gdisph_driver::problems::{PressureEquilibrium, Problem, ShockTube};
+use gdisph_driver::problems::{PressureEquilibrium, Problem, Sedov, ShockTube};
 use gdisph_driver::run::{Frame, Precision, RunSpec, Summary, run};
 use gdisph_kernel::kernels::KernelKind;
 use gdisph_kernel::schemes::{SchemeKind, SchemeOptions};
@@ -90,13 +90,16 @@ fn the_hierarchical_steps_save_work_and_agree_with_the_global_step() {
     assert!(diff < 2e-3, "mean |Δρ| between time-stepping modes = {diff}");
 }
 
+/// Sedov 12³ is there for the events whose pair heatings are delivered by two threads (more
+/// than twice `PARALLEL_PAIRS` of them: 1728 particles with about 50 pairs each at the start).
 #[test]
 fn results_are_bit_identical_for_one_and_two_threads() {
-    for (problem, dim, n) in [
-        (Problem::ShockTube(ShockTube::sod()), 1, 100),
-        (Problem::PressureEquilibrium(PressureEquilibrium::default()), 2, 16),
+    for (problem, dim, n, t_end) in [
+        (Problem::ShockTube(ShockTube::sod()), 1, 100, 0.02),
+        (Problem::PressureEquilibrium(PressureEquilibrium::default()), 2, 16, 0.02),
+        (Problem::Sedov(Sedov::default()), 3, 12, 0.01),
     ] {
-        let mut s = spec(problem, SchemeKind::Gdisph, dim, n, 0.02);
+        let mut s = spec(problem, SchemeKind::Gdisph, dim, n, t_end);
         s.threads = Some(1);
         let (_, one) = run_to_end(&s);
         s.threads = Some(2);
