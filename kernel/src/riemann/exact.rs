@@ -338,7 +338,7 @@ impl<T: Real> Exact<T> {
     /// `x` (p = p(x)), expanded to second order in x* − x.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    fn converged(
+    fn converged<const FULL: bool>(
         gas: &IdealGas<T>,
         space: Space<T>,
         l: &State<T>,
@@ -376,6 +376,27 @@ impl<T: Real> Exact<T> {
         let f_l = at_star(vl, branches.0);
         let f_r = at_star(vr, branches.1);
         let u = T::lit(0.5) * (l.u() + r.u()) + T::lit(0.5) * (f_r - f_l);
+        if !FULL {
+            // (p*, u*) alone: in the caller's own units (the only ones this is called in), the
+            // rest of the answer is finite wherever p* and u* are.
+            let (zero, speeds) = (T::zero(), super::WaveSpeeds { head: T::zero(), tail: T::zero() });
+            let s = StarState {
+                p: p_star,
+                u,
+                rho_left: zero,
+                rho_right: zero,
+                left_wave: super::Wave::Shock,
+                right_wave: super::Wave::Shock,
+                left_speeds: speeds,
+                right_speeds: speeds,
+                iterations,
+            };
+            return if p_star.is_finite() && u.is_finite() {
+                Ok(s)
+            } else {
+                Err(RiemannError::Overflow { side: None })
+            };
+        }
         // y(x*) from y(x): exactly proportional to x in Space::Root; to second order in
         // δ = d/p, y (1 + G1 δ (1 + (G1 − 1) δ/2)), in Space::Pressure.
         let scale = match space {
@@ -437,14 +458,33 @@ impl<T: Real> RiemannSolver<T> for Exact<T> {
     const NAME: &'static str = "exact";
 
     fn solve(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<StarState<T>, RiemannError> {
-        scale::solve(gas, left, right, |l, r| self.star(gas, l, r))
+        scale::solve(gas, left, right, |l, r| self.star::<true>(gas, l, r))
+    }
+
+    /// `solve`'s p* and u* without the star densities and wave speeds (the shock speeds cost
+    /// a square root and a division per side, the densities a division each). Where the
+    /// caller's units need scaling, the whole solve runs, so that the answer is the same
+    /// whatever path `scale` takes.
+    #[inline]
+    fn pressure_velocity(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<(T, T), RiemannError> {
+        if scale::native(left, right) {
+            self.star::<false>(gas, left, right).map(|s| (s.p, s.u))
+        } else {
+            self.solve(gas, left, right).map(|s| (s.p, s.u))
+        }
     }
 }
 
 impl<T: Real> Exact<T> {
-    /// The star state in the units of `scale::solve`.
+    /// The star state in the units of `scale::solve`; without `FULL` only its p* and u* are
+    /// meaningful on the iterated path (the special cases are completed anyway: they are rare).
     #[inline(always)]
-    fn star(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<StarState<T>, RiemannError> {
+    fn star<const FULL: bool>(
+        &self,
+        gas: &IdealGas<T>,
+        left: &State<T>,
+        right: &State<T>,
+    ) -> Result<StarState<T>, RiemannError> {
         if let Some(s) = special_case(gas, left, right) {
             return finish(s);
         }
@@ -495,7 +535,7 @@ impl<T: Real> Exact<T> {
             let f = (vl.f + vr.f) + du;
             let df = vl.df + vr.df;
             if f == zero {
-                return Self::converged(gas, space, left, right, x, x, &vl, &vr, (&mut bl, &mut br), k);
+                return Self::converged::<FULL>(gas, space, left, right, x, x, &vl, &vr, (&mut bl, &mut br), k);
             }
             if f.is_nan() {
                 return Err(RiemannError::Overflow { side: None });
@@ -518,7 +558,7 @@ impl<T: Real> Exact<T> {
             if step <= tolerance * x && df.is_finite() {
                 // Toro's criterion (tested before the bracket: once converged, the step is
                 // below round-off and may not move x at all).
-                return Self::converged(gas, space, left, right, x, newton, &vl, &vr, (&mut bl, &mut br), k);
+                return Self::converged::<FULL>(gas, space, left, right, x, newton, &vl, &vr, (&mut bl, &mut br), k);
             }
             // The step is used while it stays inside the bracket and converges at least
             // linearly with ratio ½ (in the fast regime each step is far shorter than the
@@ -563,7 +603,7 @@ impl<T: Real> Exact<T> {
             // (The bracket's round-off is that of its ends, or the spacing of the subnormal
             // numbers for a subnormal p*.)
             if hi < T::infinity() && hi - lo <= round_off * hi.max(T::min_positive_value()) {
-                return Self::converged(gas, space, left, right, x, next, &vl, &vr, (&mut bl, &mut br), k);
+                return Self::converged::<FULL>(gas, space, left, right, x, next, &vl, &vr, (&mut bl, &mut br), k);
             }
             x = next;
         }

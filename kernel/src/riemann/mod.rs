@@ -428,8 +428,9 @@ pub trait RiemannSolver<T: Real>: Copy + Default + Send + Sync + fmt::Debug + 's
     }
 
     /// (p*, u*) alone: what a particle method's pair loop needs. Equal to `solve`'s p and u;
-    /// closed-form solvers override it to skip the star densities and wave speeds (the
-    /// isentropic density costs a power per rarefaction side).
+    /// the closed-form solvers and [`Exact`] override it to skip the star densities and wave
+    /// speeds (the isentropic density costs a power per rarefaction side, a shock speed a
+    /// square root).
     #[inline]
     fn pressure_velocity(&self, gas: &IdealGas<T>, left: &State<T>, right: &State<T>) -> Result<(T, T), RiemannError> {
         self.solve(gas, left, right).map(|s| (s.p, s.u))

@@ -148,7 +148,7 @@ fn mean(a: i32, b: i32) -> i32 {
 /// Whether every non-zero density and pressure and every velocity of the two states lies
 /// within [2^−S, 2^S] ([`native_exp`]): then the caller's units are safe as they are.
 #[inline(always)]
-fn native<T: Real>(l: &State<T>, r: &State<T>) -> bool {
+pub(crate) fn native<T: Real>(l: &State<T>, r: &State<T>) -> bool {
     let hi = pow2::<T>(native_exp::<T>());
     let lo = pow2::<T>(-native_exp::<T>());
     // The common case first, every density and pressure non-zero: the smallest of them and
