@@ -78,14 +78,14 @@ pub fn deliver<T: Real, const D: usize>(
     if owners == 1 {
         let mut owner = Owner::new(0, steps, &mut out.active, 0);
         for pair in pairs.iter().flatten() {
-            if let Some(e) = at.energies(pair, slots, owner.steps) {
-                owner.add(pair, e, slots, bins);
+            if let Some(h) = at.energies(pair, slots, owner.steps) {
+                owner.add(pair, h, slots, bins);
             }
         }
         (out.to_wake, out.floor_hits) = (owner.to_wake, owner.floor_hits);
         return out;
     }
-    let energies: Vec<Vec<Option<(T, T)>>> = {
+    let energies: Vec<Vec<Option<Heating<T>>>> = {
         let steps: &[Step<T, D>] = steps;
         pairs.par_iter().map(|piece| piece.iter().map(|pair| at.energies(pair, slots, steps)).collect()).collect()
     };
@@ -104,9 +104,9 @@ pub fn deliver<T: Real, const D: usize>(
     }
     owned.par_iter_mut().for_each(|owner| {
         for (piece, e) in pairs.iter().zip(&energies) {
-            for (pair, e) in piece.iter().zip(e) {
-                if let Some(e) = *e {
-                    owner.add(pair, e, slots, bins);
+            for (pair, h) in piece.iter().zip(e) {
+                if let Some(h) = *h {
+                    owner.add(pair, h, slots, bins);
                 }
             }
         }
@@ -118,6 +118,15 @@ pub fn deliver<T: Real, const D: usize>(
     out
 }
 
+/// One pair's heating per unit mass before now (u̇_pair ½τ_before) and after it (u̇_pair
+/// ½τ_after, to the earlier of the two step ends), with the evaluating particle's slot.
+#[derive(Clone, Copy)]
+struct Heating<T> {
+    slot_i: usize,
+    before: T,
+    after: T,
+}
+
 /// What a pair's energies depend on besides the pair.
 struct Clock<'a> {
     line: &'a TimeLine,
@@ -127,16 +136,14 @@ struct Clock<'a> {
 }
 
 impl Clock<'_> {
-    /// The pair's heating per unit mass before now (u̇_pair ½τ_before) and after it
-    /// (u̇_pair ½τ_after, to the earlier of the two step ends); `None` if the evaluating
-    /// particle is not active (never).
+    /// The pair's [`Heating`]; `None` if the evaluating particle is not active (never).
     #[inline]
     fn energies<T: Real, const D: usize>(
         &self,
         pair: &HeatedPair<T>,
         slots: &ActiveSlots,
         steps: &[Step<T, D>],
-    ) -> Option<(T, T)> {
+    ) -> Option<Heating<T>> {
         let (i, j) = (pair.i as usize, pair.j as usize);
         let Some(si) = slots.slot(i) else {
             debug_assert!(false, "the evaluating particle {i} is active");
@@ -144,7 +151,7 @@ impl Clock<'_> {
         };
         let end_j = slots.slot(j).map_or(steps[j].t1, |s| self.t1[s]);
         let half_after = T::lit(0.5 * self.line.interval(self.now, self.t1[si].min(end_j)));
-        Some((pair.rate * pair.half_before, pair.rate * half_after))
+        Some(Heating { slot_i: si, before: pair.rate * pair.half_before, after: pair.rate * half_after })
     }
 }
 
@@ -164,29 +171,27 @@ impl<'a, T: Real, const D: usize> Owner<'a, T, D> {
         Self { first, steps, slot0, active, to_wake: Vec::new(), floor_hits: 0 }
     }
 
-    /// Adds the pair's energies `(before, after)` to those of its two particles that are this
-    /// range's.
+    /// Adds the pair's heating `h` to those of its two particles that are this range's.
     #[inline]
-    fn add(&mut self, pair: &HeatedPair<T>, (before, after): (T, T), slots: &ActiveSlots, bins: &[u8]) {
+    fn add(&mut self, pair: &HeatedPair<T>, h: Heating<T>, slots: &ActiveSlots, bins: &[u8]) {
         let range = self.first..self.first + self.steps.len();
         let (i, j) = (pair.i as usize, pair.j as usize);
-        let slot_i = || slots.slot(i).unwrap_or(0);
+        let mut credit = |slot: usize| {
+            let a = &mut self.active[slot - self.slot0];
+            a.0 += h.before;
+            a.1 += h.after;
+        };
         if range.contains(&i) {
-            let s = slot_i() - self.slot0;
-            self.active[s].0 += before;
-            self.active[s].1 += after;
+            credit(h.slot_i);
         }
         if range.contains(&j) {
             match slots.slot(j) {
-                Some(s) => {
-                    self.active[s - self.slot0].0 += before;
-                    self.active[s - self.slot0].1 += after;
-                }
+                Some(s) => credit(s),
                 None => {
-                    let e = before + after;
+                    let e = h.before + h.after;
                     let u = &mut self.steps[j - self.first].u_half;
                     if e.abs() > T::lit(Defaults::PAIR_HEAT_SYNC) * *u {
-                        self.to_wake.push((j, bins[slot_i()].saturating_sub(Defaults::PAIR_HEAT_GAP)));
+                        self.to_wake.push((j, bins[h.slot_i].saturating_sub(Defaults::PAIR_HEAT_GAP)));
                     }
                     self.floor_hits += add_pair_heat(u, e) as u64;
                 }
