@@ -126,60 +126,69 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
     }
 
     /// Appends to `out` every `(j, r_ij, |r_ij|)` that [`for_each_within`](Self::for_each_within)
-    /// visits, in the same order: [`gather_within_squared`](Self::gather_within_squared), then
-    /// the norms over the kept ones, a loop the compiler vectorises.
+    /// visits, in the same order: [`gather_within_squared`](Self::gather_within_squared) with
+    /// the square roots taken over each scanned block at once (a vector instruction).
     #[inline]
     pub fn gather_within(
         &self,
-        positions: &[Vector<T, D>],
+        positions: &(impl Positions<T, D> + ?Sized),
         x_i: Vector<T, D>,
         radius: T,
         drift: T,
         out: &mut Vec<(usize, Vector<T, D>, T)>,
     ) {
-        let first = out.len();
-        self.gather_within_squared(positions, x_i, radius, drift, out);
-        for c in &mut out[first..] {
-            c.2 = c.2.sqrt();
-        }
+        self.gather(positions, x_i, radius, drift, out, T::sqrt);
     }
 
     /// Appends to `out` every `(j, r_ij, |r_ij|²)` that [`for_each_within`](Self::for_each_within)
-    /// visits, in the same order. Each candidate of a cell is written and kept or overwritten
-    /// by the next one (the count advances by the comparison), with no branch on whether it is
-    /// within the radius: about one candidate in six is, in 3D, so that branch would be
-    /// mispredicted for a sixth of the candidates or more.
+    /// visits, in the same order. A cell's particles are scanned [`SCAN`] at a time: their
+    /// |r_ij|² first, in a loop the compiler vectorises (twice as many f32 lanes as f64), then
+    /// a bit mask of those within the radius, whose set bits are written out. About one
+    /// candidate in six is kept in 3D, so a branch per candidate would be mispredicted for a
+    /// sixth of them or more, and writing every candidate and advancing the count by the
+    /// comparison makes each write wait for the previous comparison.
     #[inline]
     pub fn gather_within_squared(
         &self,
-        positions: &[Vector<T, D>],
+        positions: &(impl Positions<T, D> + ?Sized),
         x_i: Vector<T, D>,
         radius: T,
         drift: T,
         out: &mut Vec<(usize, Vector<T, D>, T)>,
     ) {
-        let radius2 = radius * radius;
-        let mut n = out.len();
-        self.for_each_cell(x_i, radius + drift, |range, image| {
-            let offset = range.start;
-            // Room for every candidate of the cell, so that the unconditional write is in
-            // bounds; the surplus is cut off at the end.
-            let need = n + range.len();
-            if out.len() < need {
-                out.resize(need.max(2 * out.len()), (0, Vector::zero(), T::zero()));
-            }
-            for (k, &x_j) in positions[range].iter().enumerate() {
-                let d = image.separation(&self.domain, x_j);
-                let r2 = d.norm2();
-                out[n] = (offset + k, d, r2);
-                n += usize::from(r2 < radius2);
-            }
-        });
-        out.truncate(n);
+        self.gather(positions, x_i, radius, drift, out, |r2| r2);
     }
 
-    /// Calls `f(range, image)` for every cell within `reach` of `x_i`, `range` the cell's
-    /// particles and `image` how their separations from `x_i` are formed.
+    /// [`gather_within_squared`](Self::gather_within_squared) with `of_r2(|r_ij|²)` in place
+    /// of |r_ij|², computed over a whole block at once (a vector square root for
+    /// [`gather_within`](Self::gather_within)).
+    #[inline(always)]
+    fn gather(
+        &self,
+        positions: &(impl Positions<T, D> + ?Sized),
+        x_i: Vector<T, D>,
+        radius: T,
+        drift: T,
+        out: &mut Vec<(usize, Vector<T, D>, T)>,
+        of_r2: impl Fn(T) -> T + Copy,
+    ) {
+        let radius2 = radius * radius;
+        self.for_each_cell(x_i, radius + drift, |range, image| {
+            out.reserve(range.len());
+            match image {
+                Image::Shifted(x) => scan(positions, range, radius2, out, of_r2, |k, x_j| x[k] - x_j),
+                Image::Minimum(x) => scan(positions, range, radius2, out, of_r2, |k, x_j| {
+                    self.domain.minimum_image_component(k, x[k] - x_j)
+                }),
+            }
+        });
+    }
+
+    /// Calls `f(range, image)` for the cells within `reach` of `x_i`, `range` their particles
+    /// and `image` how their separations from `x_i` are formed. The cells of one row along the
+    /// first direction are contiguous in the particle order, so a row's cells that share a
+    /// periodic image come as one range: a query of about one cell's reach in 3D makes 9–16
+    /// calls instead of 27–64, in the same order of particles.
     #[inline(always)]
     fn for_each_cell(&self, x_i: Vector<T, D>, reach: T, mut f: impl FnMut(core::ops::Range<usize>, Image<T, D>)) {
         // Per direction: the first cell and the count of cells to visit (each once), and
@@ -207,30 +216,46 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
             first[k] = lo;
             span[k] = (hi - lo + 1) as usize;
         }
+        let image = |x: Vector<T, D>| if spans_box { Image::Minimum(x_i) } else { Image::Shifted(x) };
+        // The first direction's visited cells, cut where the index runs past the box: at most
+        // three pieces (before, inside, beyond), each a contiguous run of cells in one image.
+        let n0 = self.cells[0] as i64;
+        let (a0, b0) = (first[0], first[0] + span[0] as i64 - 1);
+        let pieces = [(a0, b0.min(-1), -1), (a0.max(0), b0.min(n0 - 1), 0), (a0.max(n0), b0, 1)];
         let mut idx = [0usize; D];
         loop {
-            // The cell, and the period by which its particles are imaged towards x_i when the
+            // The row, and the period by which its particles are imaged towards x_i when the
             // visited index ran past the box: one subtraction per particle and component then
             // gives the minimum image (particles stay within `drift` of their cell, and the
             // reach is below half the box here).
-            let mut cell = 0;
-            let mut x_shifted = x_i;
-            for k in (0..D).rev() {
-                let raw = first[k] + idx[k] as i64;
-                let n = self.cells[k] as i64;
-                let wrapped = raw.rem_euclid(n);
-                cell = cell * self.cells[k] + wrapped as usize;
-                if raw != wrapped {
-                    x_shifted[k] -= T::from_count((raw - wrapped).unsigned_abs() as usize / self.cells[k])
-                        * self.domain.size[k]
-                        * if raw > wrapped { T::one() } else { -T::one() };
+            let mut row = 0;
+            let mut x_row = x_i;
+            for k in (1..D).rev() {
+                let (wrapped, period) = wrap(first[k] + idx[k] as i64, self.cells[k] as i64);
+                row = row * self.cells[k] + wrapped;
+                if period != 0 {
+                    x_row[k] -= self.domain.size[k] * if period > 0 { T::one() } else { -T::one() };
                 }
             }
-            let range = self.start[cell] as usize..self.start[cell + 1] as usize;
-            f(range, if spans_box { Image::Minimum(x_i) } else { Image::Shifted(x_shifted) });
-            let mut k = 0;
+            row *= self.cells[0];
+            for &(lo, hi, side) in &pieces {
+                if lo > hi {
+                    continue;
+                }
+                let shift = n0 * side;
+                let (c_lo, c_hi) = (row + (lo - shift) as usize, row + (hi - shift) as usize);
+                let range = self.start[c_lo] as usize..self.start[c_hi + 1] as usize;
+                if !range.is_empty() {
+                    let mut x = x_row;
+                    if side != 0 {
+                        x[0] -= self.domain.size[0] * if side > 0 { T::one() } else { -T::one() };
+                    }
+                    f(range, image(x));
+                }
+            }
+            let mut k = 1;
             loop {
-                if k == D {
+                if k >= D {
                     return;
                 }
                 idx[k] += 1;
@@ -242,6 +267,153 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
             }
         }
     }
+}
+
+/// The cell index `raw` wrapped into [0, n), and the periods it ran past: 0 inside, −1 or +1
+/// one box before or beyond (a search reaching less than half the box goes no further).
+#[inline(always)]
+fn wrap(raw: i64, n: i64) -> (usize, i8) {
+    if raw < 0 {
+        ((raw + n) as usize, -1)
+    } else if raw >= n {
+        ((raw - n) as usize, 1)
+    } else {
+        (raw as usize, 0)
+    }
+}
+
+/// The particles of a cell [`CellGrid::gather_within_squared`] tests together.
+pub const SCAN: usize = 8;
+
+/// Particle positions as a query reads them: an array of vectors, or [`PositionColumns`].
+pub trait Positions<T: Real, const D: usize> {
+    /// The position of particle `k`.
+    fn at(&self, k: usize) -> Vector<T, D>;
+
+    /// The positions of particles `base..base + N`, component by component (one bounds check
+    /// per component, not one per particle).
+    #[inline(always)]
+    fn block<const N: usize>(&self, base: usize) -> [[T; N]; D] {
+        core::array::from_fn(|c| core::array::from_fn(|l| self.at(base + l)[c]))
+    }
+}
+
+impl<T: Real, const D: usize> Positions<T, D> for [Vector<T, D>] {
+    #[inline(always)]
+    fn at(&self, k: usize) -> Vector<T, D> {
+        self[k]
+    }
+}
+
+impl<T: Real, const D: usize> Positions<T, D> for Vec<Vector<T, D>> {
+    #[inline(always)]
+    fn at(&self, k: usize) -> Vector<T, D> {
+        self[k]
+    }
+}
+
+/// Positions as one array per component (a structure of arrays): the form whose scan
+/// ([`CellGrid::gather_within_squared`]) loads a cell's x, y and z each with one vector load.
+#[derive(Clone, Debug)]
+pub struct PositionColumns<T, const D: usize> {
+    columns: [Vec<T>; D],
+}
+
+impl<T: Real, const D: usize> Default for PositionColumns<T, D> {
+    fn default() -> Self {
+        Self { columns: core::array::from_fn(|_| Vec::new()) }
+    }
+}
+
+impl<T: Real, const D: usize> PositionColumns<T, D> {
+    /// Copies `positions` into the columns (in parallel).
+    pub fn assign(&mut self, positions: &[Vector<T, D>]) {
+        for (c, column) in self.columns.iter_mut().enumerate() {
+            column.resize(positions.len(), T::zero());
+            column.par_iter_mut().zip(positions.par_iter()).for_each(|(x, p)| *x = p[c]);
+        }
+    }
+
+    /// The number of particles.
+    pub fn len(&self) -> usize {
+        self.columns.first().map_or(0, Vec::len)
+    }
+
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+impl<T: Real, const D: usize> Positions<T, D> for PositionColumns<T, D> {
+    #[inline(always)]
+    fn at(&self, k: usize) -> Vector<T, D> {
+        Vector::from_fn(|c| self.columns[c][k])
+    }
+
+    #[inline(always)]
+    fn block<const N: usize>(&self, base: usize) -> [[T; N]; D] {
+        core::array::from_fn(|c| {
+            let column: &[T; N] = self.columns[c][base..base + N].try_into().expect("a block of N");
+            *column
+        })
+    }
+}
+
+/// Appends `(k, r, of_r2(|r|²))` for every k in `range` with |r|² < `radius2`, component c of r
+/// `separation(c, x_c)` of component c of `positions.at(k)`, in the order of k
+/// ([`CellGrid::gather_within_squared`]). A block is handled component by component, so that
+/// each line below is one vector operation over the block.
+#[inline(always)]
+fn scan<T: Real, const D: usize>(
+    positions: &(impl Positions<T, D> + ?Sized),
+    range: core::ops::Range<usize>,
+    radius2: T,
+    out: &mut Vec<(usize, Vector<T, D>, T)>,
+    of_r2: impl Fn(T) -> T,
+    separation: impl Fn(usize, T) -> T,
+) {
+    // |r|² summed from zero in the order of the components, as `Vector::norm2` does.
+    let norm2 = |d: &[[T; SCAN]; D], l: usize| {
+        let mut s = T::zero();
+        for dc in d {
+            s += dc[l] * dc[l];
+        }
+        s
+    };
+    let mut emit = |base: usize, d: &[[T; SCAN]; D], r2: &[T; SCAN], mut bits: u32| {
+        if bits == 0 {
+            return;
+        }
+        let value = r2.map(&of_r2);
+        while bits != 0 {
+            let l = bits.trailing_zeros() as usize;
+            bits &= bits - 1;
+            out.push((base + l, Vector::from_fn(|c| d[c][l]), value[l]));
+        }
+    };
+    let full = range.end - range.len() % SCAN;
+    let mut base = range.start;
+    while base < full {
+        let block = positions.block::<SCAN>(base);
+        let d: [[T; SCAN]; D] = core::array::from_fn(|c| block[c].map(|x| separation(c, x)));
+        let r2: [T; SCAN] = core::array::from_fn(|l| norm2(&d, l));
+        let bits = r2.iter().enumerate().fold(0u32, |bits, (l, &r2)| bits | u32::from(r2 < radius2) << l);
+        emit(base, &d, &r2, bits);
+        base += SCAN;
+    }
+    let mut d = [[T::zero(); SCAN]; D];
+    let mut r2 = [T::zero(); SCAN];
+    let mut bits = 0u32;
+    for (l, k) in (full..range.end).enumerate() {
+        let x = positions.at(k);
+        for c in 0..D {
+            d[c][l] = separation(c, x[c]);
+        }
+        r2[l] = norm2(&d, l);
+        bits |= u32::from(r2[l] < radius2) << l;
+    }
+    emit(full, &d, &r2, bits);
 }
 
 /// How a cell's particles are separated from the query point: by the minimum image (the
@@ -328,6 +500,8 @@ mod tests {
         for (p, k) in sorted.iter_mut().zip(&kicks) {
             *p += *k * (2.0 * drift / (D as f64).sqrt());
         }
+        let mut columns = PositionColumns::default();
+        columns.assign(&sorted);
         for i in 0..n {
             let mut visited = vec![(usize::MAX, Vector::zero(), -1.0)];
             grid.for_each_within(&sorted, sorted[i], radius, drift, |j, d| visited.push((j, d, d.norm())));
@@ -336,6 +510,10 @@ mod tests {
             let mut gathered = vec![(usize::MAX, Vector::zero(), -1.0)];
             grid.gather_within(&sorted, sorted[i], radius, drift, &mut gathered);
             assert_eq!(gathered, visited, "D={D} periodic={periodic} i={i}");
+            // And the same from the positions as columns.
+            let mut from_columns = vec![(usize::MAX, Vector::zero(), -1.0)];
+            grid.gather_within(&columns, sorted[i], radius, drift, &mut from_columns);
+            assert_eq!(from_columns, visited, "D={D} periodic={periodic} i={i} (columns)");
             let mut found: Vec<usize> = visited[1..].iter().map(|&(j, _, _)| j).collect();
             found.sort();
             assert_eq!(found, brute(&domain, &sorted, sorted[i], radius), "D={D} periodic={periodic} i={i}");

@@ -7,7 +7,9 @@ use crate::neighbours::Neighbours;
 use crate::smoothing::{SmoothingLength, Solved};
 use crate::state::{ActiveSlots, Particles};
 use gdisph_kernel::kernels::Kernel;
-use gdisph_kernel::schemes::{DensitySum, Derived, GradientSum, Gradients, Pair, Particle, Scheme, Weight};
+use gdisph_kernel::schemes::{
+    DensitySum, Derived, GradientSum, Gradients, NeighbourColumns, Pair, Particle, Scheme, Weight,
+};
 use gdisph_kernel::{Real, Vector};
 use rayon::prelude::*;
 
@@ -19,24 +21,54 @@ const GATHER_FACTOR: f64 = 1.25;
 /// particle cost 2 % of a Sedov run), and pieces this small still balance the load.
 const PIECE: usize = 32;
 
-/// A worker's reused buffers: the candidate neighbours (index, r_ij, r) and their (m_j, r).
-type Buffers<T, const D: usize> = (Vec<(usize, Vector<T, D>, T)>, Vec<(T, T)>);
+/// A worker's reused buffers: the candidate neighbours (index, r_ij, r) and their columns.
+type Buffers<T, const D: usize> = (Vec<(usize, Vector<T, D>, T)>, Columns<T, D>);
 
-/// Adds particle j (i itself when `j == i`) at separation `d` to i's density sum, with i's
-/// state `me` (its h may differ from `work[i]`'s).
-#[inline(always)]
-fn add_to_sum<T: Real, const D: usize, K: Kernel<T, D>>(
-    kernel: &K,
-    weight: Weight,
-    work: &[Particle<T, D>],
-    (i, me): (usize, &Particle<T, D>),
-    (j, pair): (usize, &Pair<T, D>),
-    sum: &mut DensitySum<T>,
-) {
-    if j == i {
-        sum.add_self(kernel, weight.of(me), me);
-    } else {
-        sum.add_neighbour(kernel, weight.of(&work[j]), me, &work[j], pair);
+/// A particle's candidate neighbours as columns ([`NeighbourColumns`]): the h solve's masses
+/// and distances and the density sum's inputs, gathered once from the particle arrays so that
+/// the sums over them vectorise.
+#[derive(Debug)]
+pub struct Columns<T, const D: usize> {
+    r: Vec<T>,
+    r_ij: [Vec<T>; D],
+    mass: Vec<T>,
+    x: Vec<T>,
+    velocity: [Vec<T>; D],
+}
+
+impl<T: Real, const D: usize> Default for Columns<T, D> {
+    fn default() -> Self {
+        let none = || core::array::from_fn(|_| Vec::new());
+        Self { r: Vec::new(), r_ij: none(), mass: Vec::new(), x: Vec::new(), velocity: none() }
+    }
+}
+
+impl<T: Real, const D: usize> Columns<T, D> {
+    /// The columns of `candidates`, each j's mass, weight and velocity read from `work`.
+    pub fn fill(&mut self, candidates: &[(usize, Vector<T, D>, T)], work: &[Particle<T, D>], weight: Weight) {
+        // One column at a time: each extend knows its length, so no push checks capacity.
+        fn refill<T, C>(column: &mut Vec<T>, candidates: &[C], value: impl Fn(&C) -> T) {
+            column.clear();
+            column.extend(candidates.iter().map(value));
+        }
+        refill(&mut self.r, candidates, |c| c.2);
+        refill(&mut self.mass, candidates, |c| work[c.0].mass);
+        refill(&mut self.x, candidates, |c| weight.of(&work[c.0]));
+        for k in 0..D {
+            refill(&mut self.r_ij[k], candidates, |c| c.1[k]);
+            refill(&mut self.velocity[k], candidates, |c| work[c.0].velocity[k]);
+        }
+    }
+
+    /// The columns as the kernel crate's sums read them.
+    pub fn view(&self) -> NeighbourColumns<'_, T, D> {
+        NeighbourColumns {
+            r: &self.r,
+            r_ij: core::array::from_fn(|c| self.r_ij[c].as_slice()),
+            mass: &self.mass,
+            x: &self.x,
+            velocity: core::array::from_fn(|c| self.velocity[c].as_slice()),
+        }
     }
 }
 
@@ -75,8 +107,8 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
         active
             .par_chunks(PIECE)
             .map_init(
-                || (Vec::new(), Vec::new()),
-                |(candidates, masses): &mut Buffers<T, D>, piece| {
+                || (Vec::new(), Columns::default()),
+                |(candidates, columns): &mut Buffers<T, D>, piece| {
                     let mut out: Piece<T> = (Vec::with_capacity(piece.len()), Vec::new());
                     for &i in piece {
                         let i = i as usize;
@@ -89,9 +121,8 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
                         let h = loop {
                             candidates.clear();
                             neighbours.gather_into(positions, i, reach, candidates);
-                            masses.clear();
-                            masses.extend(candidates.iter().map(|&(j, _, r)| (work[j].mass, r)));
-                            match smoothing.solve(kernel, pi.mass, pi.h, masses, reach) {
+                            columns.fill(candidates, work, weight);
+                            match smoothing.solve(kernel, pi.mass, pi.h, (&columns.mass, &columns.r), reach) {
                                 Solved::Converged { h, .. } => break h,
                                 Solved::OutOfReach if reach < limit => reach = (reach * T::lit(1.5)).min(limit),
                                 Solved::NotConverged { h } => {
@@ -131,9 +162,7 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
                             });
                         }
                         let mut sum = DensitySum::default();
-                        for &(j, d, r) in candidates.iter() {
-                            add_to_sum(kernel, weight, work, (i, &me), (j, &Pair { r_ij: d, r }), &mut sum);
-                        }
+                        sum.add_columns(kernel, &me, &columns.view());
                         let d = scheme
                             .finish_density(&me, &sum)
                             .map_err(|source| DriverError::Scheme { id: ids[i], source })?;
@@ -209,18 +238,20 @@ pub fn refresh_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
     let results: Vec<Result<Derived<T>, DriverError>> = {
         let (work, positions, ids) = (&p.work, &p.positions, &p.ids);
         set.par_iter()
-            .map_init(Vec::new, |candidates, &i| {
-                let i = i as usize;
-                let me = &work[i];
-                let mut sum = DensitySum::default();
-                // Gathered without a branch per candidate, as the h solve's are.
-                candidates.clear();
-                neighbours.gather_into(positions, i, kernel.support_radius(me.h), candidates);
-                for &(j, d, r) in candidates.iter() {
-                    add_to_sum(kernel, weight, work, (i, me), (j, &Pair { r_ij: d, r }), &mut sum);
-                }
-                scheme.finish_density(me, &sum).map_err(|source| DriverError::Scheme { id: ids[i], source })
-            })
+            .map_init(
+                || (Vec::new(), Columns::default()),
+                |(candidates, columns): &mut Buffers<T, D>, &i| {
+                    let i = i as usize;
+                    let me = &work[i];
+                    let mut sum = DensitySum::default();
+                    // Gathered and summed as the h solve's are.
+                    candidates.clear();
+                    neighbours.gather_into(positions, i, kernel.support_radius(me.h), candidates);
+                    columns.fill(candidates, work, weight);
+                    sum.add_columns(kernel, me, &columns.view());
+                    scheme.finish_density(me, &sum).map_err(|source| DriverError::Scheme { id: ids[i], source })
+                },
+            )
             .collect()
     };
     for (&i, r) in set.iter().zip(results) {

@@ -23,16 +23,20 @@ impl<T: Real, const D: usize> Domain<T, D> {
     /// periodic component is brought into [−L/2, L/2] by at most one period (comparisons, not
     /// a rounding function, in the hottest line of the driver).
     #[inline(always)]
-    pub fn minimum_image(&self, mut d: Vector<T, D>) -> Vector<T, D> {
-        for k in 0..D {
-            if self.periodic[k] {
-                let l = self.size[k];
-                let half = l * T::lit(0.5);
-                if d[k] > half {
-                    d[k] -= l;
-                } else if d[k] < -half {
-                    d[k] += l;
-                }
+    pub fn minimum_image(&self, d: Vector<T, D>) -> Vector<T, D> {
+        Vector::from_fn(|k| self.minimum_image_component(k, d[k]))
+    }
+
+    /// Component `k` of [`minimum_image`](Self::minimum_image).
+    #[inline(always)]
+    pub fn minimum_image_component(&self, k: usize, d: T) -> T {
+        if self.periodic[k] {
+            let l = self.size[k];
+            let half = l * T::lit(0.5);
+            if d > half {
+                return d - l;
+            } else if d < -half {
+                return d + l;
             }
         }
         d

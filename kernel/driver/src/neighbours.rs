@@ -8,7 +8,7 @@
 //! blast bubble) are found from the small grid of large particles within the largest such
 //! support.
 
-use crate::cells::{CellGrid, SubGrid};
+use crate::cells::{CellGrid, PositionColumns, SubGrid};
 use crate::domain::Domain;
 use gdisph_kernel::{Real, Vector};
 use rayon::prelude::*;
@@ -31,6 +31,8 @@ pub struct Neighbours<T, const D: usize> {
     grid: CellGrid<T, D>,
     /// The positions at the build, to bound the drift.
     built_at: Vec<Vector<T, D>>,
+    /// The positions last recorded, as columns: what the gathers scan.
+    columns: PositionColumns<T, D>,
     /// The largest drift since the build (an upper bound).
     drift: T,
     /// The particles with supports larger than a cell (in index order), their grid, and the
@@ -60,9 +62,12 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
         let (grid, order) = CellGrid::build(domain, positions, width);
         let built_at: Vec<Vector<T, D>> = order.par_iter().map(|&i| positions[i as usize]).collect();
         let sorted_supports: Vec<T> = order.par_iter().map(|&i| supports[i as usize]).collect();
+        let mut columns = PositionColumns::default();
+        columns.assign(&built_at);
         let mut n = Self {
             grid,
             built_at,
+            columns,
             drift: T::zero(),
             large_members: Vec::new(),
             large: SubGrid::new(domain, &[], Vec::new(), width),
@@ -87,8 +92,9 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
             || self.large_members.len() as f64 > LARGE_FRACTION * self.built_at.len() as f64
     }
 
-    /// Records the particles' current `positions` (in cell order) and rebuilds the grid of
-    /// large particles for the current `supports`.
+    /// Records the particles' current `positions` (in cell order; also copied into the columns
+    /// the buffered gathers scan) and rebuilds the grid of large particles for the current
+    /// `supports`.
     pub fn update(&mut self, positions: &[Vector<T, D>], supports: &[T]) {
         let drift2 = positions
             .par_iter()
@@ -105,6 +111,7 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
     /// index order, whose support exceeds [`small_reach`](Self::small_reach).
     pub fn record(&mut self, positions: &[Vector<T, D>], supports: &[T], drift2: T, large: Vec<u32>) {
         self.drift = drift2.sqrt();
+        self.columns.assign(positions);
         self.set_large(positions, supports, large);
     }
 
@@ -162,6 +169,8 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
 
     /// Appends `(j, r_ij, |r_ij|)` to `out` for every j that [`gather`](Self::gather) visits,
     /// in the same order, without a branch per candidate (see [`CellGrid::gather_within`]).
+    /// The candidates are scanned in the positions last [recorded](Self::record), held as
+    /// columns, which `positions` (whose i-th gives the query point) must equal.
     #[inline]
     pub fn gather_into(
         &self,
@@ -170,7 +179,8 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
         radius: T,
         out: &mut Vec<(usize, Vector<T, D>, T)>,
     ) {
-        self.grid.gather_within(positions, positions[i], radius, self.drift, out);
+        debug_assert_eq!(self.columns.len(), positions.len(), "positions not recorded");
+        self.grid.gather_within(&self.columns, positions[i], radius, self.drift, out);
     }
 
     /// The radius a query must cover to find every j whose support (at most the small-support
@@ -226,7 +236,7 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
     /// [`for_each_pair`](Self::for_each_pair) in the same order, the candidates gathered first
     /// into `buffer` without a branch per candidate ([`CellGrid::gather_within_squared`]): the hot
     /// loops' form, where a mispredicted test for each of the 3^D cells' particles costs more
-    /// than the write.
+    /// than the write. Scans the recorded positions, as [`gather_into`](Self::gather_into).
     #[inline]
     pub fn for_each_pair_buffered(
         &self,
@@ -239,7 +249,8 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
         let w = self.grid.width();
         let h_i = supports[i];
         buffer.clear();
-        self.grid.gather_within_squared(positions, positions[i], h_i.max(w), self.drift, buffer);
+        debug_assert_eq!(self.columns.len(), positions.len(), "positions not recorded");
+        self.grid.gather_within_squared(&self.columns, positions[i], h_i.max(w), self.drift, buffer);
         for &(j, d, r2) in buffer.iter() {
             if j != i && Self::pairs(r2, h_i, supports[j], w) {
                 f(j, d);

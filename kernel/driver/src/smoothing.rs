@@ -50,14 +50,16 @@ pub enum Solved<T> {
 }
 
 impl SmoothingLength {
-    /// Solves for h of a particle of mass `m` given its candidate neighbours `(m_j, r_ij)` (the
-    /// particle itself included at r = 0), all within `reach`, starting from `h_guess`.
+    /// Solves for h of a particle of mass `m` given its candidate neighbours, their masses
+    /// m_j in `masses` and distances r_ij in `radii` (the particle itself included at r = 0),
+    /// all within `reach`, starting from `h_guess`. The sums at each iterate are
+    /// [`Kernel::mass_sums`], which vectorises: hence two arrays, not one of pairs.
     pub fn solve<T: Real, const D: usize, K: Kernel<T, D>>(
         &self,
         kernel: &K,
         m: T,
         h_guess: T,
-        candidates: &[(T, T)],
+        (masses, radii): (&[T], &[T]),
         reach: T,
     ) -> Solved<T> {
         let target = m * T::lit(self.eta).powi(D as i32);
@@ -75,15 +77,7 @@ impl SmoothingLength {
                 }
                 h = h_reach;
             }
-            let (mut rho, mut drho) = (T::zero(), T::zero());
-            let support = kernel.support_radius(h);
-            for &(m_j, r) in candidates {
-                if r < support {
-                    let v = kernel.evaluate(r, h);
-                    rho += m_j * v.w;
-                    drho += m_j * v.dw_dh;
-                }
-            }
+            let (rho, drho) = kernel.mass_sums(h, masses, radii);
             let h_d1 = h.powi(D as i32 - 1);
             let f = rho * h_d1 * h - target;
             let df = drho * h_d1 * h + dim * rho * h_d1;
@@ -132,7 +126,8 @@ mod tests {
         let candidates: Vec<(f64, f64)> = (-20..=20).map(|k| (dx, (k as f64 * dx).abs())).collect();
         let sl = SmoothingLength::default();
         let eta = sl.eta;
-        match sl.solve::<f64, 1, _>(&CubicSpline, dx, 0.05, &candidates, 2.0) {
+        let (masses, radii): (Vec<f64>, Vec<f64>) = candidates.iter().copied().unzip();
+        match sl.solve::<f64, 1, _>(&CubicSpline, dx, 0.05, (&masses, &radii), 2.0) {
             Solved::Converged { h, iterations } => {
                 assert!((h / (eta * dx) - 1.0).abs() < 2e-3, "h = {h}");
                 assert!(iterations < 20);
@@ -162,13 +157,14 @@ mod tests {
             let sl = SmoothingLength::default();
             let m = T::lit(dx * dx * dx);
             let reach = T::lit(4.0 * dx);
-            let Solved::Converged { h, .. } =
-                sl.solve::<T, 3, _>(&CubicSpline, m, T::lit(0.8 * dx), &candidates, reach)
+            let (masses, radii): (Vec<T>, Vec<T>) = candidates.iter().copied().unzip();
+            let candidates = (masses.as_slice(), radii.as_slice());
+            let Solved::Converged { h, .. } = sl.solve::<T, 3, _>(&CubicSpline, m, T::lit(0.8 * dx), candidates, reach)
             else {
                 panic!("no convergence from 0.8 dx");
             };
             for guess in [h, h * (T::one() + T::epsilon()), h * (T::one() - T::epsilon())] {
-                match sl.solve::<T, 3, _>(&CubicSpline, m, guess, &candidates, reach) {
+                match sl.solve::<T, 3, _>(&CubicSpline, m, guess, candidates, reach) {
                     Solved::Converged { h: again, iterations } => {
                         assert!(iterations <= 2, "{iterations} iterations from {guess:?}");
                         assert!(((again - h) / h).abs().as_f64() <= 2.0 * sl.tolerance);
@@ -184,11 +180,11 @@ mod tests {
     #[test]
     fn isolated_particle_runs_out_of_reach_and_cap_is_an_outcome() {
         let sl = SmoothingLength::default();
-        assert_eq!(sl.solve::<f64, 3, _>(&WendlandC2, 1.0, 0.1, &[(1.0, 0.0)], 1.0), Solved::OutOfReach);
+        assert_eq!(sl.solve::<f64, 3, _>(&WendlandC2, 1.0, 0.1, (&[1.0], &[0.0]), 1.0), Solved::OutOfReach);
         let capped = SmoothingLength { max_iterations: 1, ..sl };
-        let candidates: Vec<(f64, f64)> = (0..50).map(|k| (0.01, k as f64 * 0.01)).collect();
+        let radii: Vec<f64> = (0..50).map(|k| k as f64 * 0.01).collect();
         assert!(matches!(
-            capped.solve::<f64, 1, _>(&CubicSpline, 0.01, 1e-3, &candidates, 10.0),
+            capped.solve::<f64, 1, _>(&CubicSpline, 0.01, 1e-3, (&[0.01; 50], &radii), 10.0),
             Solved::NotConverged { .. }
         ));
     }

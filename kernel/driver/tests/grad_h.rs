@@ -50,9 +50,9 @@ fn density<S: Scheme<f64, 2>>(scheme: &S, grad_h: GradH, ps: &mut [Particle<f64,
     let snapshot: Vec<Particle<f64, 2>> = ps.to_vec();
     let mut out = Vec::new();
     for (i, p) in ps.iter_mut().enumerate() {
-        let candidates: Vec<(f64, f64)> =
-            snapshot.iter().map(|q| (q.mass, d.minimum_image(p.position - q.position).norm())).collect();
-        let h = match solve.solve::<f64, 2, _>(&k, p.mass, p.h, &candidates, 0.49) {
+        let masses: Vec<f64> = snapshot.iter().map(|q| q.mass).collect();
+        let radii: Vec<f64> = snapshot.iter().map(|q| d.minimum_image(p.position - q.position).norm()).collect();
+        let h = match solve.solve::<f64, 2, _>(&k, p.mass, p.h, (&masses, &radii), 0.49) {
             Solved::Converged { h, .. } => h,
             other => panic!("h of particle {i}: {other:?}"),
         };

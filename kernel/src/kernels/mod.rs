@@ -163,6 +163,86 @@ pub trait Kernel<T: Real, const D: usize>: Copy + Default + Send + Sync + fmt::D
     fn self_contribution(&self, h: T) -> T {
         self.w(T::zero(), h)
     }
+
+    /// Runs `visitor` with the concrete kernel: `self` for a concrete kernel, the one held for
+    /// an [`AnyKernel`], so that a loop over many neighbours is dispatched once and not at
+    /// every evaluation (where the branch also keeps the loop from vectorising).
+    #[inline(always)]
+    fn concrete<V: KernelVisitor<T, D>>(&self, visitor: V) -> V::Output {
+        visitor.visit(*self)
+    }
+
+    /// f(q) and f′(q) as [`shape`](Self::shape) gives them, bit for bit, computed without a
+    /// branch on q (every piece evaluated and the right one selected) for loops the compiler
+    /// vectorises. The default is `shape` itself.
+    #[inline(always)]
+    fn shape_unbranched(&self, q: T) -> (T, T) {
+        self.shape(q)
+    }
+
+    /// The smoothing-length solve's sums at one h over the candidates (m_j, r_j):
+    /// (ρ, ∂ρ/∂h) = (Σ_j m_j W(r_j, h), Σ_j m_j ∂W/∂h(r_j, h)) (docs/equations.md §2 and §4), a
+    /// candidate at r_j ≥ H adding nothing.
+    ///
+    /// With W = σ_D f(q)/H^D and ∂W/∂h = −(D W + r ∂W/∂r)/h = −σ_D (D f + q f′)/(H^D h), the
+    /// sums are σ_D/H^D Σ m_j f and −σ_D/(H^D h) Σ m_j (D f + q f′): per candidate one
+    /// product for q and the shape, with no division and no branch. They are accumulated in
+    /// [`SUM_LANES`] independent partial sums, so that the loop vectorises (twice as many f32
+    /// lanes as f64 per register); the order of the additions is therefore not the candidates'
+    /// order, and the result agrees with a sequential sum to rounding.
+    #[inline]
+    fn mass_sums(&self, h: T, masses: &[T], radii: &[T]) -> (T, T) {
+        let n = masses.len().min(radii.len());
+        let (masses, radii) = (&masses[..n], &radii[..n]);
+        let support = self.support_factor() * h;
+        let inv_support = support.recip();
+        let dim = T::from_count(D);
+        let term = |m: T, r: T| {
+            // The support is decided on r and H themselves, as in `w_dw_dr`.
+            let inside = r < support;
+            let q = if inside { r * inv_support } else { T::one() };
+            let (f, df) = self.shape_unbranched(q);
+            let (f, df) = if inside { (f, df) } else { (T::zero(), T::zero()) };
+            (m * f, m * (dim * f + q * df))
+        };
+        let mut sum_f = [T::zero(); SUM_LANES];
+        let mut sum_g = [T::zero(); SUM_LANES];
+        let full = n - n % SUM_LANES;
+        for (m, r) in masses[..full].chunks_exact(SUM_LANES).zip(radii[..full].chunks_exact(SUM_LANES)) {
+            for l in 0..SUM_LANES {
+                let (a, b) = term(m[l], r[l]);
+                sum_f[l] += a;
+                sum_g[l] += b;
+            }
+        }
+        for (l, (&m, &r)) in masses[full..].iter().zip(&radii[full..]).enumerate() {
+            let (a, b) = term(m, r);
+            sum_f[l] += a;
+            sum_g[l] += b;
+        }
+        let mut inv_h_d = inv_support;
+        for _ in 1..D {
+            inv_h_d *= inv_support;
+        }
+        let norm = self.sigma() * inv_h_d;
+        (norm * pairwise(sum_f), -(norm * pairwise(sum_g)) / h)
+    }
+}
+
+/// The number of independent partial sums of [`Kernel::mass_sums`]: two AVX registers of f32.
+pub const SUM_LANES: usize = 16;
+
+/// The sum of the lanes in a fixed pairwise order (so that it vectorises too).
+#[inline(always)]
+pub(crate) fn pairwise<T: Real, const L: usize>(mut lanes: [T; L]) -> T {
+    let mut width = L;
+    while width > 1 {
+        width /= 2;
+        for l in 0..width {
+            lanes[l] += lanes[l + width];
+        }
+    }
+    lanes[0]
 }
 
 crate::registry! {
@@ -290,6 +370,21 @@ impl<T: Real, const D: usize> Kernel<T, D> for AnyKernel {
     #[inline(always)]
     fn w_dw_dr(&self, r: T, h: T) -> (T, T) {
         dispatch_kernel!(self, |k| Kernel::<T, D>::w_dw_dr(k, r, h))
+    }
+
+    #[inline(always)]
+    fn shape_unbranched(&self, q: T) -> (T, T) {
+        dispatch_kernel!(self, |k| Kernel::<T, D>::shape_unbranched(k, q))
+    }
+
+    #[inline(always)]
+    fn mass_sums(&self, h: T, masses: &[T], radii: &[T]) -> (T, T) {
+        dispatch_kernel!(self, |k| Kernel::<T, D>::mass_sums(k, h, masses, radii))
+    }
+
+    #[inline(always)]
+    fn concrete<V: KernelVisitor<T, D>>(&self, visitor: V) -> V::Output {
+        dispatch_kernel!(self, |k| visitor.visit(*k))
     }
 }
 

@@ -86,6 +86,20 @@ impl Shape {
         }
         (T::zero(), T::zero())
     }
+
+    /// [`eval`](Self::eval) without a branch: every piece is evaluated and the one covering q
+    /// selected, so that a loop over many q vectorises. The same bits as `eval`.
+    #[inline(always)]
+    pub fn eval_unbranched<T: Real>(&self, q: T) -> (T, T) {
+        let mut out = (T::zero(), T::zero());
+        for piece in self.pieces.iter().rev() {
+            let v = piece.eval(q);
+            if q < T::lit(piece.end) {
+                out = v;
+            }
+        }
+        out
+    }
 }
 
 /// Implements [`Kernel`](super::Kernel) for a zero-sized kernel type from one [`Shape`] per
@@ -108,6 +122,11 @@ macro_rules! table_kernel {
             #[inline(always)]
             fn shape(&self, q: T) -> (T, T) {
                 <$ty>::shape_for::<D>().eval(q)
+            }
+
+            #[inline(always)]
+            fn shape_unbranched(&self, q: T) -> (T, T) {
+                <$ty>::shape_for::<D>().eval_unbranched(q)
             }
         }
 

@@ -1,6 +1,7 @@
 //! Properties every kernel must have, checked for every kernel in D = 1, 2, 3 and both floats.
 
 use super::*;
+use std::vec::Vec;
 
 /// 8-point Gauss–Legendre nodes and weights on [−1, 1] (exact for polynomials of degree 15).
 const GL_X: [f64; 4] =
@@ -278,5 +279,101 @@ fn any_kernel_is_bitwise_the_concrete_kernel() {
             assert_eq!(kind.evaluate::<f64, 3>(r, 1.1), Kernel::<f64, 3>::evaluate(&any, r, 1.1));
             assert_eq!(kind.evaluate::<f32, 1>(r as f32, 0.7), Kernel::<f32, 1>::evaluate(&any, r as f32, 0.7));
         }
+    }
+}
+
+#[derive(Clone, Copy)]
+struct Unbranched;
+
+impl<T: Real, const D: usize> KernelVisitor<T, D> for Unbranched {
+    type Output = ();
+    fn visit<K: Kernel<T, D>>(self, k: K) {
+        // The selected piece is the branch's piece, bit for bit, at the breaks and beyond 1 too.
+        let breaks = [0.0, 1.0 / 3.0, 0.5, 2.0 / 3.0, 1.0, 1.5];
+        for q in sample_q().chain(breaks).chain(breaks.map(|b| b * (1.0 - 1e-7))) {
+            let q = T::lit(q);
+            assert_eq!(k.shape_unbranched(q), k.shape(q), "{} D={D} {} q = {q:?}", K::NAME, T::NAME);
+        }
+    }
+}
+
+#[test]
+fn the_unbranched_shape_is_the_shape() {
+    for_every_kernel::<f64, 1, _>(Unbranched);
+    for_every_kernel::<f64, 3, _>(Unbranched);
+    for_every_kernel::<f32, 2, _>(Unbranched);
+    for_every_kernel::<f32, 3, _>(Unbranched);
+}
+
+#[derive(Clone, Copy)]
+struct MassSums;
+
+impl<T: Real, const D: usize> KernelVisitor<T, D> for MassSums {
+    type Output = ();
+    fn visit<K: Kernel<T, D>>(self, k: K) {
+        // Candidates inside and outside the support, one at r = 0, exactly at H, in every
+        // count of full lanes and remainder.
+        let h = T::lit(0.37);
+        let support = k.support_radius(h);
+        let mut s = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for n in [0, 1, 7, SUM_LANES, SUM_LANES + 3, 5 * SUM_LANES + 11] {
+            let radii: Vec<T> = (0..n)
+                .map(|j| match j {
+                    0 => T::zero(),
+                    1 => support,
+                    _ => support * T::lit(1.3 * next()),
+                })
+                .collect();
+            let masses: Vec<T> = (0..n).map(|_| T::lit(0.5 + next())).collect();
+            let (rho, drho) = k.mass_sums(h, &masses, &radii);
+            // The sequential sums of the kernel's own W and ∂W/∂h, in f64.
+            let (mut rho64, mut drho64, mut scale) = (0.0, 0.0, 0.0);
+            for (&m, &r) in masses.iter().zip(&radii) {
+                let v = k.evaluate(r, h);
+                let (w, dw_dh) = (v.w.as_f64(), v.dw_dh.as_f64());
+                rho64 += m.as_f64() * w;
+                drho64 += m.as_f64() * dw_dh;
+                scale += m.as_f64() * (w.abs() + dw_dh.abs() * h.as_f64());
+            }
+            // Each term carries a few roundings of T: 64 ε of the sum of magnitudes bounds them.
+            let tol = 64.0 * T::epsilon().as_f64() * scale.max(f64::MIN_POSITIVE);
+            assert!((rho.as_f64() - rho64).abs() <= tol, "{} D={D} {} n={n}: ρ {rho:?} vs {rho64}", K::NAME, T::NAME);
+            assert!(
+                (drho.as_f64() - drho64).abs() <= tol / h.as_f64(),
+                "{} D={D} {} n={n}: ∂ρ/∂h {drho:?} vs {drho64}",
+                K::NAME,
+                T::NAME
+            );
+        }
+    }
+}
+
+#[test]
+fn mass_sums_are_the_kernel_sums() {
+    for_every_kernel::<f64, 1, _>(MassSums);
+    for_every_kernel::<f64, 2, _>(MassSums);
+    for_every_kernel::<f64, 3, _>(MassSums);
+    for_every_kernel::<f32, 3, _>(MassSums);
+    // Through the run-time kernel, the same bits as the concrete one.
+    let (m, r) = ([1.0, 2.0, 0.5], [0.0, 0.3, 0.61]);
+    for kind in KernelKind::ALL {
+        let any = AnyKernel::from(kind);
+        let direct = kind.visit::<f64, 3, _>(MassSumsOf(&m, &r));
+        assert_eq!(Kernel::<f64, 3>::mass_sums(&any, 0.4, &m, &r), direct);
+    }
+}
+
+struct MassSumsOf<'a>(&'a [f64], &'a [f64]);
+
+impl KernelVisitor<f64, 3> for MassSumsOf<'_> {
+    type Output = (f64, f64);
+    fn visit<K: Kernel<f64, 3>>(self, k: K) -> (f64, f64) {
+        k.mass_sums(0.4, self.0, self.1)
     }
 }

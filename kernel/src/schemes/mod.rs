@@ -35,7 +35,7 @@
 //! of a pair is posed along e = (r_j − r_i)/|r_j − r_i| = −r_ij/|r_ij| with i on the left, so
 //! that approaching particles (v_i·e > v_j·e) meet as a compression (docs/equations.md §4).
 
-use crate::kernels::Kernel;
+use crate::kernels::{Kernel, KernelVisitor, pairwise};
 use crate::{IdealGas, Real, Vector};
 use core::fmt;
 
@@ -222,6 +222,86 @@ impl<T: Real> DensitySum<T> {
         self.neighbours += 1;
     }
 
+    /// Adds every neighbour of particle `i` listed in `columns` (i itself included at r = 0,
+    /// as [`add_self`](Self::add_self) would add it): the sums of
+    /// [`add_neighbour`](Self::add_neighbour), with W = σ_D f(q)/H^D,
+    /// ∂W/∂h = −σ_D (D f + q f′)/(H^D h) and ∇_i W = r_ij σ_D f′(q)/(H^{D+1} r) (docs/equations.md
+    /// §2) so that the per-neighbour work is products of the shape and the columns, with no
+    /// division by H and no branch ([`Kernel::shape_unbranched`]). The neighbours are added in
+    /// [`SUM_LANES`](crate::kernels::SUM_LANES) independent partial sums, a loop the compiler
+    /// vectorises (twice as many f32 lanes as f64); the sums agree with
+    /// [`add_neighbour`](Self::add_neighbour)'s to rounding.
+    #[inline]
+    pub fn add_columns<K: Kernel<T, D>, const D: usize>(
+        &mut self,
+        kernel: &K,
+        i: &Particle<T, D>,
+        columns: &NeighbourColumns<'_, T, D>,
+    ) {
+        struct Add<'a, 'b, T, const D: usize>(
+            &'a mut DensitySum<T>,
+            &'a Particle<T, D>,
+            &'a NeighbourColumns<'b, T, D>,
+        );
+        impl<T: Real, const D: usize> KernelVisitor<T, D> for Add<'_, '_, T, D> {
+            type Output = ();
+            #[inline(always)]
+            fn visit<K: Kernel<T, D>>(self, kernel: K) {
+                self.0.add_columns_with(&kernel, self.1, self.2);
+            }
+        }
+        kernel.concrete(Add(self, i, columns));
+    }
+
+    #[inline(always)]
+    fn add_columns_with<K: Kernel<T, D>, const D: usize>(
+        &mut self,
+        kernel: &K,
+        i: &Particle<T, D>,
+        columns: &NeighbourColumns<'_, T, D>,
+    ) {
+        use crate::kernels::SUM_LANES as L;
+        let n = columns.len();
+        // All of length n, so that the indexing below needs no bounds check per lane.
+        let (rs, masses, xs) = (&columns.r[..n], &columns.mass[..n], &columns.x[..n]);
+        let r_ij: [&[T]; D] = core::array::from_fn(|c| &columns.r_ij[c][..n]);
+        let velocity: [&[T]; D] = core::array::from_fn(|c| &columns.velocity[c][..n]);
+        let h = i.h;
+        let support = kernel.support_radius(h);
+        let inv_support = support.recip();
+        let mut acc = Lanes::<T, L>::default();
+        let lane = Lane { kernel, support, inv_support, dim: T::from_count(D), v_i: i.velocity };
+        let full = n - n % L;
+        for base in (0..full).step_by(L) {
+            for l in 0..L {
+                let k = base + l;
+                let r_ij = core::array::from_fn(|c| r_ij[c][k]);
+                let v_j = core::array::from_fn(|c| velocity[c][k]);
+                lane.add(&mut acc, l, (rs[k], r_ij, masses[k], xs[k], v_j));
+            }
+        }
+        for (l, k) in (full..n).enumerate() {
+            let r_ij = core::array::from_fn(|c| r_ij[c][k]);
+            let v_j = core::array::from_fn(|c| velocity[c][k]);
+            lane.add(&mut acc, l, (rs[k], r_ij, masses[k], xs[k], v_j));
+        }
+        let Lanes { mf, mg, xf, xg, div, curl, inside } = acc;
+        let mut inv_h_d = inv_support;
+        for _ in 1..D {
+            inv_h_d *= inv_support;
+        }
+        let norm = kernel.sigma() * inv_h_d;
+        let norm_h = -norm / h;
+        let norm_r = norm * inv_support;
+        self.rho += norm * pairwise(mf);
+        self.drho_dh += norm_h * pairwise(mg);
+        self.y += norm * pairwise(xf);
+        self.dy_dh += norm_h * pairwise(xg);
+        self.div += norm_r * pairwise(div);
+        self.curl += Vector(curl.map(|c| norm_r * pairwise(c)));
+        self.neighbours += inside.iter().sum::<u32>();
+    }
+
     /// Adds another partial sum (for callers that split a neighbour loop).
     #[inline(always)]
     pub fn merge(&mut self, other: &Self) {
@@ -232,6 +312,95 @@ impl<T: Real> DensitySum<T> {
         self.div += other.div;
         self.curl += other.curl;
         self.neighbours += other.neighbours;
+    }
+}
+
+/// The partial sums of [`DensitySum::add_columns`], one per lane: Σ m f, Σ m (D f + q f′),
+/// Σ x f, Σ x (D f + q f′), Σ x f′/r v_ij·r_ij, Σ x f′/r v_ij × r_ij and the count inside.
+struct Lanes<T, const L: usize> {
+    mf: [T; L],
+    mg: [T; L],
+    xf: [T; L],
+    xg: [T; L],
+    div: [T; L],
+    curl: [[T; L]; 3],
+    inside: [u32; L],
+}
+
+impl<T: Real, const L: usize> Default for Lanes<T, L> {
+    fn default() -> Self {
+        let zero = [T::zero(); L];
+        Self { mf: zero, mg: zero, xf: zero, xg: zero, div: zero, curl: [zero; 3], inside: [0; L] }
+    }
+}
+
+/// What every lane of [`DensitySum::add_columns`] shares: the kernel at particle i's support.
+struct Lane<'a, T, K, const D: usize> {
+    kernel: &'a K,
+    support: T,
+    inv_support: T,
+    dim: T,
+    v_i: Vector<T, D>,
+}
+
+impl<T: Real, K: Kernel<T, D>, const D: usize> Lane<'_, T, K, D> {
+    /// Adds neighbour (r, r_ij, m, x, v_j) to lane `l`.
+    #[inline(always)]
+    #[allow(clippy::type_complexity)]
+    fn add<const L: usize>(&self, acc: &mut Lanes<T, L>, l: usize, (r, r_ij, m, x, v_j): (T, [T; D], T, T, [T; D])) {
+        let within = r < self.support;
+        let q = if within { r * self.inv_support } else { T::one() };
+        let (f, df) = self.kernel.shape_unbranched(q);
+        let (f, df) = if within { (f, df) } else { (T::zero(), T::zero()) };
+        let g = self.dim * f + q * df;
+        acc.mf[l] += m * f;
+        acc.mg[l] += m * g;
+        acc.xf[l] += x * f;
+        acc.xg[l] += x * g;
+        let s = x * df * if r > T::zero() { r.recip() } else { T::zero() };
+        let mut a = [T::zero(); 3];
+        let mut b = [T::zero(); 3];
+        for c in 0..D {
+            a[c] = self.v_i[c] - v_j[c];
+            b[c] = r_ij[c];
+        }
+        acc.div[l] += s * (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+        acc.curl[0][l] += s * (a[1] * b[2] - a[2] * b[1]);
+        acc.curl[1][l] += s * (a[2] * b[0] - a[0] * b[2]);
+        acc.curl[2][l] += s * (a[0] * b[1] - a[1] * b[0]);
+        acc.inside[l] += u32::from(within);
+    }
+}
+
+/// One particle's neighbours as columns (a structure of arrays, all of one length), for
+/// [`DensitySum::add_columns`]: what a vectorised neighbour loop reads.
+#[derive(Clone, Copy, Debug)]
+pub struct NeighbourColumns<'a, T, const D: usize> {
+    /// |r_ij|.
+    pub r: &'a [T],
+    /// The components of r_ij = r_i − r_j.
+    pub r_ij: [&'a [T]; D],
+    /// m_j.
+    pub mass: &'a [T],
+    /// The scheme's weight x_j ([`Weight::of`]).
+    pub x: &'a [T],
+    /// The components of v_j.
+    pub velocity: [&'a [T]; D],
+}
+
+impl<T, const D: usize> NeighbourColumns<'_, T, D> {
+    /// The number of neighbours (the shortest column's length).
+    pub fn len(&self) -> usize {
+        let mut n = self.r.len().min(self.mass.len()).min(self.x.len());
+        for c in 0..D {
+            n = n.min(self.r_ij[c].len()).min(self.velocity[c].len());
+        }
+        n
+    }
+
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
     }
 }
 

@@ -622,3 +622,73 @@ fn shared_dissipation_keeps_each_pair_s_momentum_and_energy_and_gives_both_sides
     }
     assert!(heated > 100, "{heated} pairs heated");
 }
+
+// ---------------------------------------------------------------------------------------------
+// The vectorised density sum.
+
+fn columns_agree_with_the_sequential_sum<T: Real, const D: usize>(n: usize, seed: u64) {
+    let ps = random_particles::<T, D>(n, seed);
+    let kernel = CubicSpline;
+    for (weight, i) in [(Weight::Mass, 0), (Weight::InternalEnergy, n / 2)] {
+        let me = &ps[i];
+        // Every particle a candidate, the far ones outside the support as a gather's are.
+        let pairs: Vec<Pair<T, D>> = ps.iter().map(|q| separation(me, q, Some(T::one()))).collect();
+        let mut sequential = DensitySum::default();
+        let mut scale = [0.0f64; 6];
+        for (j, (q, pair)) in ps.iter().zip(&pairs).enumerate() {
+            let mut one = DensitySum::default();
+            if j == i {
+                one.add_self(&kernel, weight.of(me), me);
+            } else {
+                one.add_neighbour(&kernel, weight.of(q), me, q, pair);
+            }
+            let curl = one.curl.0.iter().map(|c| c.as_f64().abs()).sum::<f64>();
+            for (s, v) in scale.iter_mut().zip([one.rho, one.drho_dh, one.y, one.dy_dh, one.div]) {
+                *s += v.as_f64().abs();
+            }
+            scale[5] += curl;
+            sequential.merge(&one);
+        }
+        let r: Vec<T> = pairs.iter().map(|p| p.r).collect();
+        let r_ij: [Vec<T>; D] = core::array::from_fn(|c| pairs.iter().map(|p| p.r_ij[c]).collect());
+        let mass: Vec<T> = ps.iter().map(|q| q.mass).collect();
+        let x: Vec<T> = ps.iter().map(|q| weight.of(q)).collect();
+        let velocity: [Vec<T>; D] = core::array::from_fn(|c| ps.iter().map(|q| q.velocity[c]).collect());
+        let columns = NeighbourColumns {
+            r: &r,
+            r_ij: core::array::from_fn(|c| r_ij[c].as_slice()),
+            mass: &mass,
+            x: &x,
+            velocity: core::array::from_fn(|c| velocity[c].as_slice()),
+        };
+        let mut lanes = DensitySum::default();
+        lanes.add_columns(&kernel, me, &columns);
+        assert_eq!(lanes.neighbours, sequential.neighbours, "D={D} {}", T::NAME);
+        // Each term carries a few roundings: 64 ε of the sum of the terms' magnitudes.
+        let eps = 64.0 * T::epsilon().as_f64();
+        let pairs_of = [
+            (lanes.rho, sequential.rho, scale[0]),
+            (lanes.drho_dh, sequential.drho_dh, scale[1]),
+            (lanes.y, sequential.y, scale[2]),
+            (lanes.dy_dh, sequential.dy_dh, scale[3]),
+            (lanes.div, sequential.div, scale[4]),
+        ];
+        for (k, (a, b, s)) in pairs_of.into_iter().enumerate() {
+            assert!((a - b).as_f64().abs() <= eps * s, "D={D} {} sum {k}: {a:?} vs {b:?}", T::NAME);
+        }
+        for c in 0..3 {
+            let (a, b) = (lanes.curl[c], sequential.curl[c]);
+            assert!((a - b).as_f64().abs() <= eps * scale[5], "D={D} {} curl {c}: {a:?} vs {b:?}", T::NAME);
+        }
+    }
+}
+
+#[test]
+fn the_vectorised_density_sum_is_the_sequential_sum() {
+    for (n, seed) in [(1, 1), (17, 2), (200, 3)] {
+        columns_agree_with_the_sequential_sum::<f64, 1>(n, seed);
+        columns_agree_with_the_sequential_sum::<f64, 2>(n, seed);
+        columns_agree_with_the_sequential_sum::<f64, 3>(n, seed);
+        columns_agree_with_the_sequential_sum::<f32, 3>(n, seed);
+    }
+}
