@@ -229,7 +229,9 @@ pub trait Kernel<T: Real, const D: usize>: Copy + Default + Send + Sync + fmt::D
     }
 }
 
-/// The number of independent partial sums of [`Kernel::mass_sums`]: two AVX registers of f32.
+/// The number of independent partial sums of [`Kernel::mass_sums`] and
+/// [`DensitySum::add_columns`](crate::schemes::DensitySum::add_columns): four SSE or two AVX
+/// registers of f32 (twice as many of f64), enough independent additions to hide their latency.
 pub const SUM_LANES: usize = 16;
 
 /// The sum of the lanes in a fixed pairwise order (so that it vectorises too).
