@@ -107,22 +107,13 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
     #[inline]
     pub fn for_each_within(
         &self,
-        positions: &[Vector<T, D>],
+        positions: &(impl Positions<T, D> + ?Sized),
         x_i: Vector<T, D>,
         radius: T,
         drift: T,
         mut f: impl FnMut(usize, Vector<T, D>),
     ) {
-        let radius2 = radius * radius;
-        self.for_each_cell(x_i, radius + drift, |range, image| {
-            let offset = range.start;
-            for (k, &x_j) in positions[range].iter().enumerate() {
-                let d = image.separation(&self.domain, x_j);
-                if d.norm2() < radius2 {
-                    f(offset + k, d);
-                }
-            }
-        });
+        self.scan_within(positions, x_i, radius, drift, |r2| r2, |j, d, _| f(j, d));
     }
 
     /// Appends to `out` every `(j, r_ij, |r_ij|)` that [`for_each_within`](Self::for_each_within)
@@ -172,15 +163,32 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
         out: &mut Vec<(usize, Vector<T, D>, T)>,
         of_r2: impl Fn(T) -> T + Copy,
     ) {
+        self.scan_within(positions, x_i, radius, drift, of_r2, |j, d, value| out.push((j, d, value)));
+    }
+
+    /// Calls `sink(j, r_ij, of_r2(|r_ij|²))` for every j within `radius`, in the order of the
+    /// cells and, within a cell row, of the particles ([`scan`]).
+    #[inline(always)]
+    fn scan_within(
+        &self,
+        positions: &(impl Positions<T, D> + ?Sized),
+        x_i: Vector<T, D>,
+        radius: T,
+        drift: T,
+        of_r2: impl Fn(T) -> T + Copy,
+        mut sink: impl FnMut(usize, Vector<T, D>, T),
+    ) {
         let radius2 = radius * radius;
-        self.for_each_cell(x_i, radius + drift, |range, image| {
-            out.reserve(range.len());
-            match image {
-                Image::Shifted(x) => scan(positions, range, radius2, out, of_r2, |k, x_j| x[k] - x_j),
-                Image::Minimum(x) => scan(positions, range, radius2, out, of_r2, |k, x_j| {
-                    self.domain.minimum_image_component(k, x[k] - x_j)
-                }),
-            }
+        self.for_each_cell(x_i, radius + drift, |range, image| match image {
+            Image::Shifted(x) => scan(positions, range, radius2, of_r2, |k, x_j| x[k] - x_j, &mut sink),
+            Image::Minimum(x) => scan(
+                positions,
+                range,
+                radius2,
+                of_r2,
+                |k, x_j| self.domain.minimum_image_component(k, x[k] - x_j),
+                &mut sink,
+            ),
         });
     }
 
@@ -360,7 +368,7 @@ impl<T: Real, const D: usize> Positions<T, D> for PositionColumns<T, D> {
     }
 }
 
-/// Appends `(k, r, of_r2(|r|²))` for every k in `range` with |r|² < `radius2`, component c of r
+/// Calls `sink(k, r, of_r2(|r|²))` for every k in `range` with |r|² < `radius2`, component c of r
 /// `separation(c, x_c)` of component c of `positions.at(k)`, in the order of k
 /// ([`CellGrid::gather_within_squared`]). A block is handled component by component, so that
 /// each line below is one vector operation over the block.
@@ -369,9 +377,9 @@ fn scan<T: Real, const D: usize>(
     positions: &(impl Positions<T, D> + ?Sized),
     range: core::ops::Range<usize>,
     radius2: T,
-    out: &mut Vec<(usize, Vector<T, D>, T)>,
     of_r2: impl Fn(T) -> T,
     separation: impl Fn(usize, T) -> T,
+    sink: &mut impl FnMut(usize, Vector<T, D>, T),
 ) {
     // |r|² summed from zero in the order of the components, as `Vector::norm2` does.
     let norm2 = |d: &[[T; SCAN]; D], l: usize| {
@@ -389,7 +397,7 @@ fn scan<T: Real, const D: usize>(
         while bits != 0 {
             let l = bits.trailing_zeros() as usize;
             bits &= bits - 1;
-            out.push((base + l, Vector::from_fn(|c| d[c][l]), value[l]));
+            sink(base + l, Vector::from_fn(|c| d[c][l]), value[l]);
         }
     };
     let full = range.end - range.len() % SCAN;
@@ -423,16 +431,6 @@ fn scan<T: Real, const D: usize>(
 enum Image<T, const D: usize> {
     Minimum(Vector<T, D>),
     Shifted(Vector<T, D>),
-}
-
-impl<T: Real, const D: usize> Image<T, D> {
-    #[inline(always)]
-    fn separation(&self, domain: &Domain<T, D>, x_j: Vector<T, D>) -> Vector<T, D> {
-        match *self {
-            Image::Minimum(x_i) => domain.minimum_image(x_i - x_j),
-            Image::Shifted(x) => x - x_j,
-        }
-    }
 }
 
 /// A grid over a subset of the particles (those with the largest supports), rebuilt at every
