@@ -128,7 +128,7 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
         drift: T,
         out: &mut Vec<(usize, Vector<T, D>, T)>,
     ) {
-        self.gather(positions, x_i, radius, drift, out, T::sqrt);
+        self.scan_within(positions, x_i, radius, drift, T::sqrt, |j, d, r| out.push((j, d, r)));
     }
 
     /// Appends to `out` every `(j, r_ij, |r_ij|²)` that [`for_each_within`](Self::for_each_within)
@@ -147,27 +147,12 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
         drift: T,
         out: &mut Vec<(usize, Vector<T, D>, T)>,
     ) {
-        self.gather(positions, x_i, radius, drift, out, |r2| r2);
-    }
-
-    /// [`gather_within_squared`](Self::gather_within_squared) with `of_r2(|r_ij|²)` in place
-    /// of |r_ij|², computed over a whole block at once (a vector square root for
-    /// [`gather_within`](Self::gather_within)).
-    #[inline(always)]
-    fn gather(
-        &self,
-        positions: &(impl Positions<T, D> + ?Sized),
-        x_i: Vector<T, D>,
-        radius: T,
-        drift: T,
-        out: &mut Vec<(usize, Vector<T, D>, T)>,
-        of_r2: impl Fn(T) -> T + Copy,
-    ) {
-        self.scan_within(positions, x_i, radius, drift, of_r2, |j, d, value| out.push((j, d, value)));
+        self.scan_within(positions, x_i, radius, drift, |r2| r2, |j, d, r2| out.push((j, d, r2)));
     }
 
     /// Calls `sink(j, r_ij, of_r2(|r_ij|²))` for every j within `radius`, in the order of the
-    /// cells and, within a cell row, of the particles ([`scan`]).
+    /// cells and, within a cell row, of the particles ([`scan`]); `of_r2` is applied to a whole
+    /// block at once (a vector square root for [`gather_within`](Self::gather_within)).
     #[inline(always)]
     fn scan_within(
         &self,
@@ -229,7 +214,7 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
         // three pieces (before, inside, beyond), each a contiguous run of cells in one image.
         let n0 = self.cells[0] as i64;
         let (a0, b0) = (first[0], first[0] + span[0] as i64 - 1);
-        let pieces = [(a0, b0.min(-1), -1), (a0.max(0), b0.min(n0 - 1), 0), (a0.max(n0), b0, 1)];
+        let pieces: [(i64, i64, i8); 3] = [(a0, b0.min(-1), -1), (a0.max(0), b0.min(n0 - 1), 0), (a0.max(n0), b0, 1)];
         let mut idx = [0usize; D];
         loop {
             // The row, and the period by which its particles are imaged towards x_i when the
@@ -241,23 +226,19 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
             for k in (1..D).rev() {
                 let (wrapped, period) = wrap(first[k] + idx[k] as i64, self.cells[k] as i64);
                 row = row * self.cells[k] + wrapped;
-                if period != 0 {
-                    x_row[k] -= self.domain.size[k] * if period > 0 { T::one() } else { -T::one() };
-                }
+                x_row[k] = unshifted(x_row[k], self.domain.size[k], period);
             }
             row *= self.cells[0];
             for &(lo, hi, side) in &pieces {
                 if lo > hi {
                     continue;
                 }
-                let shift = n0 * side;
+                let shift = n0 * i64::from(side);
                 let (c_lo, c_hi) = (row + (lo - shift) as usize, row + (hi - shift) as usize);
                 let range = self.start[c_lo] as usize..self.start[c_hi + 1] as usize;
                 if !range.is_empty() {
                     let mut x = x_row;
-                    if side != 0 {
-                        x[0] -= self.domain.size[0] * if side > 0 { T::one() } else { -T::one() };
-                    }
+                    x[0] = unshifted(x[0], self.domain.size[0], side);
                     f(range, image(x));
                 }
             }
@@ -290,6 +271,18 @@ fn wrap(raw: i64, n: i64) -> (usize, i8) {
     }
 }
 
+/// The query coordinate `x` moved by `period` boxes of `size` the other way, so that it
+/// images the cells one box before (−1) or beyond (+1) the box; `x` itself for 0 (where the
+/// size of an open direction is never read).
+#[inline(always)]
+fn unshifted<T: Real>(x: T, size: T, period: i8) -> T {
+    match period {
+        0 => x,
+        p if p > 0 => x - size,
+        _ => x + size,
+    }
+}
+
 /// The particles of a cell [`CellGrid::gather_within_squared`] tests together.
 pub const SCAN: usize = 8;
 
@@ -313,6 +306,7 @@ impl<T: Real, const D: usize> Positions<T, D> for [Vector<T, D>] {
     }
 }
 
+/// So that `&Vec<Vector>` can be passed where a slice was taken.
 impl<T: Real, const D: usize> Positions<T, D> for Vec<Vector<T, D>> {
     #[inline(always)]
     fn at(&self, k: usize) -> Vector<T, D> {
@@ -465,7 +459,8 @@ impl<T: Real, const D: usize> SubGrid<T, D> {
             return;
         }
         let x_i = self.grid.domain.wrap(x_i);
-        self.grid.for_each_within(&self.positions, x_i, radius, T::zero(), |k, d| f(self.members[k] as usize, d));
+        self.grid
+            .for_each_within(self.positions.as_slice(), x_i, radius, T::zero(), |k, d| f(self.members[k] as usize, d));
     }
 }
 
@@ -502,11 +497,11 @@ mod tests {
         columns.assign(&sorted);
         for i in 0..n {
             let mut visited = vec![(usize::MAX, Vector::zero(), -1.0)];
-            grid.for_each_within(&sorted, sorted[i], radius, drift, |j, d| visited.push((j, d, d.norm())));
+            grid.for_each_within(sorted.as_slice(), sorted[i], radius, drift, |j, d| visited.push((j, d, d.norm())));
             // The branch-free gather lists the same candidates, separations and norms, in the
             // same order, appended after what the buffer held.
             let mut gathered = vec![(usize::MAX, Vector::zero(), -1.0)];
-            grid.gather_within(&sorted, sorted[i], radius, drift, &mut gathered);
+            grid.gather_within(sorted.as_slice(), sorted[i], radius, drift, &mut gathered);
             assert_eq!(gathered, visited, "D={D} periodic={periodic} i={i}");
             // And the same from the positions as columns.
             let mut from_columns = vec![(usize::MAX, Vector::zero(), -1.0)];

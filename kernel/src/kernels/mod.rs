@@ -180,6 +180,18 @@ pub trait Kernel<T: Real, const D: usize>: Copy + Default + Send + Sync + fmt::D
         self.shape(q)
     }
 
+    /// (q, f(q), f′(q)) at q = r/H for r inside the support H = `support` (1/H =
+    /// `inv_support`), (1, 0, 0) outside, without a branch: the per-neighbour core of the
+    /// vectorised sums. The support is decided on r and H themselves, as in
+    /// [`w_dw_dr`](Self::w_dw_dr).
+    #[inline(always)]
+    fn shape_within(&self, r: T, support: T, inv_support: T) -> (T, T, T) {
+        let inside = r < support;
+        let q = if inside { r * inv_support } else { T::one() };
+        let (f, df) = self.shape_unbranched(q);
+        if inside { (q, f, df) } else { (q, T::zero(), T::zero()) }
+    }
+
     /// The smoothing-length solve's sums at one h over the candidates (m_j, r_j):
     /// (ρ, ∂ρ/∂h) = (Σ_j m_j W(r_j, h), Σ_j m_j ∂W/∂h(r_j, h)) (docs/equations.md §2 and §4), a
     /// candidate at r_j ≥ H adding nothing.
@@ -198,11 +210,7 @@ pub trait Kernel<T: Real, const D: usize>: Copy + Default + Send + Sync + fmt::D
         let inv_support = support.recip();
         let dim = T::from_count(D);
         let term = |m: T, r: T| {
-            // The support is decided on r and H themselves, as in `w_dw_dr`.
-            let inside = r < support;
-            let q = if inside { r * inv_support } else { T::one() };
-            let (f, df) = self.shape_unbranched(q);
-            let (f, df) = if inside { (f, df) } else { (T::zero(), T::zero()) };
+            let (q, f, df) = self.shape_within(r, support, inv_support);
             (m * f, m * (dim * f + q * df))
         };
         let mut sum_f = [T::zero(); SUM_LANES];

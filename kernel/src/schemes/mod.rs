@@ -349,9 +349,7 @@ impl<T: Real, K: Kernel<T, D>, const D: usize> Lane<'_, T, K, D> {
     #[allow(clippy::type_complexity)]
     fn add<const L: usize>(&self, acc: &mut Lanes<T, L>, l: usize, (r, r_ij, m, x, v_j): (T, [T; D], T, T, [T; D])) {
         let within = r < self.support;
-        let q = if within { r * self.inv_support } else { T::one() };
-        let (f, df) = self.kernel.shape_unbranched(q);
-        let (f, df) = if within { (f, df) } else { (T::zero(), T::zero()) };
+        let (q, f, df) = self.kernel.shape_within(r, self.support, self.inv_support);
         let g = self.dim * f + q * df;
         acc.mf[l] += m * f;
         acc.mg[l] += m * g;
