@@ -114,7 +114,9 @@ pub trait Kernel<T: Real, const D: usize>: Copy + Default + Send + Sync + fmt::D
         // r·(1/H) can round to just below 1 at r = H, where f must vanish: the support is
         // decided on r and H themselves (a select, not a branch).
         let q = if r >= support { T::one() } else { r * inv_h_support };
-        let (f, df) = self.shape(q);
+        // Nor is the piece a branch: q jumps from pair to pair, so a branch on it mispredicts,
+        // and with every piece evaluated the tables' coefficients are constants of the code.
+        let (f, df) = self.shape_unbranched(q);
         (norm * f, norm * inv_h_support * df)
     }
 
@@ -173,8 +175,9 @@ pub trait Kernel<T: Real, const D: usize>: Copy + Default + Send + Sync + fmt::D
     }
 
     /// f(q) and f′(q) as [`shape`](Self::shape) gives them, bit for bit, computed without a
-    /// branch on q (every piece evaluated and the right one selected) for loops the compiler
-    /// vectorises. The default is `shape` itself.
+    /// branch on q (every piece evaluated and the right one selected): for loops the compiler
+    /// vectorises, and for [`w_dw_dr`](Self::w_dw_dr) in a pair loop, where q is unpredictable.
+    /// The default is `shape` itself.
     #[inline(always)]
     fn shape_unbranched(&self, q: T) -> (T, T) {
         self.shape(q)
