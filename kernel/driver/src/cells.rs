@@ -306,14 +306,6 @@ impl<T: Real, const D: usize> Positions<T, D> for [Vector<T, D>] {
     }
 }
 
-/// So that `&Vec<Vector>` can be passed where a slice was taken.
-impl<T: Real, const D: usize> Positions<T, D> for Vec<Vector<T, D>> {
-    #[inline(always)]
-    fn at(&self, k: usize) -> Vector<T, D> {
-        self[k]
-    }
-}
-
 /// Positions as one array per component (a structure of arrays): the form whose scan
 /// ([`CellGrid::gather_within_squared`]) loads a cell's x, y and z each with one vector load.
 #[derive(Clone, Debug)]

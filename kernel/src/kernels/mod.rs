@@ -111,12 +111,9 @@ pub trait Kernel<T: Real, const D: usize>: Copy + Default + Send + Sync + fmt::D
             inv_h_d *= inv_h_support;
         }
         let norm = self.sigma() * inv_h_d;
-        // r·(1/H) can round to just below 1 at r = H, where f must vanish: the support is
-        // decided on r and H themselves (a select, not a branch).
-        let q = if r >= support { T::one() } else { r * inv_h_support };
-        // Nor is the piece a branch: q jumps from pair to pair, so a branch on it mispredicts,
-        // and with every piece evaluated the tables' coefficients are constants of the code.
-        let (f, df) = self.shape_unbranched(q);
+        // Without a branch on q: it jumps from pair to pair, so a branch mispredicts, and with
+        // every piece evaluated the tables' coefficients are constants of the code.
+        let (_, f, df) = self.shape_within(r, support, inv_h_support);
         (norm * f, norm * inv_h_support * df)
     }
 
@@ -184,15 +181,16 @@ pub trait Kernel<T: Real, const D: usize>: Copy + Default + Send + Sync + fmt::D
     }
 
     /// (q, f(q), f′(q)) at q = r/H for r inside the support H = `support` (1/H =
-    /// `inv_support`), (1, 0, 0) outside, without a branch: the per-neighbour core of the
-    /// vectorised sums. The support is decided on r and H themselves, as in
-    /// [`w_dw_dr`](Self::w_dw_dr).
+    /// `inv_support`), (1, 0, 0) outside, without a branch: the per-neighbour core of
+    /// [`w_dw_dr`](Self::w_dw_dr) and of the vectorised sums. The support is decided on r and H
+    /// themselves, because r·(1/H) can round to just below 1 at r = H, where f must vanish.
     #[inline(always)]
     fn shape_within(&self, r: T, support: T, inv_support: T) -> (T, T, T) {
-        let inside = r < support;
-        let q = if inside { r * inv_support } else { T::one() };
+        // Tested as "outside", so that a NaN r gives the shape's NaN, not a silent zero.
+        let outside = r >= support;
+        let q = if outside { T::one() } else { r * inv_support };
         let (f, df) = self.shape_unbranched(q);
-        if inside { (q, f, df) } else { (q, T::zero(), T::zero()) }
+        if outside { (q, T::zero(), T::zero()) } else { (q, f, df) }
     }
 
     /// The smoothing-length solve's sums at one h over the candidates (m_j, r_j):

@@ -197,7 +197,7 @@ pub fn velocity_noise(snapshot: &Snapshot, kernel: KernelKind) -> f64 {
     for (i, &x_i) in pos.iter().enumerate() {
         let h = snapshot.smoothing_lengths[i];
         let (mut w_sum, mut v_sum) = (0.0, [0.0; 2]);
-        grid.for_each_within(&sorted, x_i, support(h), 0.0, |k, r| {
+        grid.for_each_within(sorted.as_slice(), x_i, support(h), 0.0, |k, r| {
             let j = order[k] as usize;
             if j != i {
                 let w = snapshot.masses[j] / snapshot.densities[j] * Kernel::<f64, 2>::w(&kernel, r.norm(), h);
