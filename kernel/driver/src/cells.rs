@@ -113,12 +113,28 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
         drift: T,
         mut f: impl FnMut(usize, Vector<T, D>),
     ) {
-        self.scan_within(positions, x_i, radius, drift, |r2| r2, |j, d, _| f(j, d));
+        self.scan_within(positions, x_i, radius, drift, Within(radius * radius), |r2| r2, |j, d, _| f(j, d));
+    }
+
+    /// Calls `f(j, r_ij)` for every particle j (i itself included) that `pairs` keeps among
+    /// those [`for_each_within`](Self::for_each_within) `radius` visits, in the same order: the
+    /// support test made over each scanned block at once, without a branch per candidate.
+    #[inline]
+    pub fn for_each_pair_within(
+        &self,
+        positions: &(impl Positions<T, D> + ?Sized),
+        x_i: Vector<T, D>,
+        radius: T,
+        drift: T,
+        pairs: PairReach<'_, T>,
+        mut f: impl FnMut(usize, Vector<T, D>),
+    ) {
+        self.scan_within(positions, x_i, radius, drift, pairs, |r2| r2, |j, d, _| f(j, d));
     }
 
     /// Appends to `out` every `(j, r_ij, |r_ij|)` that [`for_each_within`](Self::for_each_within)
-    /// visits, in the same order: [`gather_within_squared`](Self::gather_within_squared) with
-    /// the square roots taken over each scanned block at once (a vector instruction).
+    /// visits, in the same order, scanned as [`gather_pairs_squared`](Self::gather_pairs_squared)
+    /// does, with the square roots taken over each scanned block at once (a vector instruction).
     #[inline]
     pub fn gather_within(
         &self,
@@ -128,48 +144,54 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
         drift: T,
         out: &mut Vec<(usize, Vector<T, D>, T)>,
     ) {
-        self.scan_within(positions, x_i, radius, drift, T::sqrt, |j, d, r| out.push((j, d, r)));
+        self.scan_within(positions, x_i, radius, drift, Within(radius * radius), T::sqrt, |j, d, r| {
+            out.push((j, d, r))
+        });
     }
 
-    /// Appends to `out` every `(j, r_ij, |r_ij|²)` that [`for_each_within`](Self::for_each_within)
-    /// visits, in the same order. A cell's particles are scanned [`SCAN`] at a time: their
-    /// |r_ij|² first, in a loop the compiler vectorises (twice as many f32 lanes as f64), then
-    /// a bit mask of those within the radius, whose set bits are written out. About one
-    /// candidate in six is kept in 3D, so a branch per candidate would be mispredicted for a
-    /// sixth of them or more, and writing every candidate and advancing the count by the
-    /// comparison makes each write wait for the previous comparison.
+    /// Appends to `out` every `(j, r_ij, |r_ij|²)` that
+    /// [`for_each_pair_within`](Self::for_each_pair_within) visits, in the same order. A cell's
+    /// particles are scanned [`SCAN`] at a time: their |r_ij|² first, in a loop the compiler
+    /// vectorises (twice as many f32 lanes as f64), then a bit mask of the pairs, whose set
+    /// bits are written out. Fewer than half the candidates of a force query pair in 3D, so a
+    /// branch per candidate would be mispredicted for many of them, and writing every
+    /// candidate and advancing the count by the comparison makes each write wait for the
+    /// previous comparison.
     #[inline]
-    pub fn gather_within_squared(
+    pub fn gather_pairs_squared(
         &self,
         positions: &(impl Positions<T, D> + ?Sized),
         x_i: Vector<T, D>,
         radius: T,
         drift: T,
+        pairs: PairReach<'_, T>,
         out: &mut Vec<(usize, Vector<T, D>, T)>,
     ) {
-        self.scan_within(positions, x_i, radius, drift, |r2| r2, |j, d, r2| out.push((j, d, r2)));
+        self.scan_within(positions, x_i, radius, drift, pairs, |r2| r2, |j, d, r2| out.push((j, d, r2)));
     }
 
-    /// Calls `sink(j, r_ij, of_r2(|r_ij|²))` for every j within `radius`, in the order of the
-    /// cells and, within a cell row, of the particles ([`scan`]); `of_r2` is applied to a whole
-    /// block at once (a vector square root for [`gather_within`](Self::gather_within)).
+    /// Calls `sink(j, r_ij, of_r2(|r_ij|²))` for every j that `keep` keeps among the particles
+    /// of the cells within `radius` (+ `drift`), in the order of the cells and, within a cell
+    /// row, of the particles ([`scan`]); `of_r2` is applied to a whole block at once (a vector
+    /// square root for [`gather_within`](Self::gather_within)).
     #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
     fn scan_within(
         &self,
         positions: &(impl Positions<T, D> + ?Sized),
         x_i: Vector<T, D>,
         radius: T,
         drift: T,
+        keep: impl Keep<T>,
         of_r2: impl Fn(T) -> T + Copy,
         mut sink: impl FnMut(usize, Vector<T, D>, T),
     ) {
-        let radius2 = radius * radius;
         self.for_each_cell(x_i, radius + drift, |range, image| match image {
-            Image::Shifted(x) => scan(positions, range, radius2, of_r2, |k, x_j| x[k] - x_j, &mut sink),
+            Image::Shifted(x) => scan(positions, range, keep, of_r2, |k, x_j| x[k] - x_j, &mut sink),
             Image::Minimum(x) => scan(
                 positions,
                 range,
-                radius2,
+                keep,
                 of_r2,
                 |k, x_j| self.domain.minimum_image_component(k, x[k] - x_j),
                 &mut sink,
@@ -283,8 +305,65 @@ fn unshifted<T: Real>(x: T, size: T, period: i8) -> T {
     }
 }
 
-/// The particles of a cell [`CellGrid::gather_within_squared`] tests together.
+/// The particles of a cell a scan tests together ([`CellGrid::gather_pairs_squared`]).
 pub const SCAN: usize = 8;
+
+/// Which of the scanned candidates a query keeps, by their squared separations.
+pub trait Keep<T: Real>: Copy {
+    /// Whether candidate `k`, at `r2`, is kept.
+    fn keeps(&self, k: usize, r2: T) -> bool;
+
+    /// The bit mask (bit l for candidate `base + l`) of the kept ones of a block.
+    #[inline(always)]
+    fn block(&self, base: usize, r2: &[T; SCAN]) -> u32 {
+        r2.iter().enumerate().fold(0u32, |bits, (l, &r2)| bits | u32::from(self.keeps(base + l, r2)) << l)
+    }
+}
+
+/// The candidates closer than a radius (given squared).
+#[derive(Clone, Copy, Debug)]
+pub struct Within<T>(pub T);
+
+impl<T: Real> Keep<T> for Within<T> {
+    #[inline(always)]
+    fn keeps(&self, _: usize, r2: T) -> bool {
+        r2 < self.0
+    }
+}
+
+/// The candidates j that pair with the query particle i: within its support H_i, or small
+/// (H_j at most `small`, the larger ones being listed apart) and within their own H_j.
+#[derive(Clone, Copy, Debug)]
+pub struct PairReach<'a, T> {
+    /// H_i².
+    pub own2: T,
+    /// H of every candidate, by index.
+    pub supports: &'a [T],
+    /// The largest H_j tested here.
+    pub small: T,
+}
+
+impl<T: Real> PairReach<'_, T> {
+    #[inline(always)]
+    fn keeps_with(&self, h_j: T, r2: T) -> bool {
+        // `|` and `&`, not `||` and `&&`: no branch, so that a block's tests are one vector
+        // operation each.
+        (r2 < self.own2) | ((h_j <= self.small) & (r2 < h_j * h_j))
+    }
+}
+
+impl<T: Real> Keep<T> for PairReach<'_, T> {
+    #[inline(always)]
+    fn keeps(&self, k: usize, r2: T) -> bool {
+        self.keeps_with(self.supports[k], r2)
+    }
+
+    #[inline(always)]
+    fn block(&self, base: usize, r2: &[T; SCAN]) -> u32 {
+        let h: &[T; SCAN] = self.supports[base..base + SCAN].try_into().expect("a block of SCAN");
+        (0..SCAN).fold(0u32, |bits, l| bits | u32::from(self.keeps_with(h[l], r2[l])) << l)
+    }
+}
 
 /// Particle positions as a query reads them: an array of vectors, or [`PositionColumns`].
 pub trait Positions<T: Real, const D: usize> {
@@ -307,7 +386,7 @@ impl<T: Real, const D: usize> Positions<T, D> for [Vector<T, D>] {
 }
 
 /// Positions as one array per component (a structure of arrays): the form whose scan
-/// ([`CellGrid::gather_within_squared`]) loads a cell's x, y and z each with one vector load.
+/// ([`CellGrid::gather_pairs_squared`]) loads a cell's x, y and z each with one vector load.
 #[derive(Clone, Debug)]
 pub struct PositionColumns<T, const D: usize> {
     columns: [Vec<T>; D],
@@ -354,15 +433,15 @@ impl<T: Real, const D: usize> Positions<T, D> for PositionColumns<T, D> {
     }
 }
 
-/// Calls `sink(k, r, of_r2(|r|²))` for every k in `range` with |r|² < `radius2`, component c of r
+/// Calls `sink(k, r, of_r2(|r|²))` for every k in `range` that `keep` keeps, component c of r
 /// `separation(c, x_c)` of component c of `positions.at(k)`, in the order of k
-/// ([`CellGrid::gather_within_squared`]). A block is handled component by component, so that
+/// ([`CellGrid::gather_pairs_squared`]). A block is handled component by component, so that
 /// each line below is one vector operation over the block.
 #[inline(always)]
 fn scan<T: Real, const D: usize>(
     positions: &(impl Positions<T, D> + ?Sized),
     range: core::ops::Range<usize>,
-    radius2: T,
+    keep: impl Keep<T>,
     of_r2: impl Fn(T) -> T,
     separation: impl Fn(usize, T) -> T,
     sink: &mut impl FnMut(usize, Vector<T, D>, T),
@@ -392,7 +471,7 @@ fn scan<T: Real, const D: usize>(
         let block = positions.block::<SCAN>(base);
         let d: [[T; SCAN]; D] = core::array::from_fn(|c| block[c].map(|x| separation(c, x)));
         let r2: [T; SCAN] = core::array::from_fn(|l| norm2(&d, l));
-        let bits = r2.iter().enumerate().fold(0u32, |bits, (l, &r2)| bits | u32::from(r2 < radius2) << l);
+        let bits = keep.block(base, &r2);
         emit(base, &d, &r2, bits);
         base += SCAN;
     }
@@ -405,7 +484,7 @@ fn scan<T: Real, const D: usize>(
             d[c][l] = separation(c, x[c]);
         }
         r2[l] = norm2(&d, l);
-        bits |= u32::from(r2[l] < radius2) << l;
+        bits |= u32::from(keep.keeps(k, r2[l])) << l;
     }
     emit(full, &d, &r2, bits);
 }

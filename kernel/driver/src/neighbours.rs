@@ -8,7 +8,7 @@
 //! blast bubble) are found from the small grid of large particles within the largest such
 //! support.
 
-use crate::cells::{CellGrid, PositionColumns, SubGrid};
+use crate::cells::{CellGrid, PairReach, PositionColumns, SubGrid};
 use crate::domain::Domain;
 use gdisph_kernel::{Real, Vector};
 use rayon::prelude::*;
@@ -225,8 +225,9 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
     ) {
         let w = self.grid.width();
         let h_i = supports[i];
-        self.grid.for_each_within(positions, positions[i], h_i.max(w), self.drift, |j, d| {
-            if j != i && Self::pairs(d.norm2(), h_i, supports[j], w) {
+        let pairs = PairReach { own2: h_i * h_i, supports, small: w };
+        self.grid.for_each_pair_within(positions, positions[i], h_i.max(w), self.drift, pairs, |j, d| {
+            if j != i {
                 f(j, d);
             }
         });
@@ -234,7 +235,7 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
     }
 
     /// [`for_each_pair`](Self::for_each_pair) in the same order, the candidates gathered first
-    /// into `buffer` without a branch per candidate ([`CellGrid::gather_within_squared`]): the hot
+    /// into `buffer` without a branch per candidate ([`CellGrid::gather_pairs_squared`]): the hot
     /// loops' form, where a mispredicted test for each of the 3^D cells' particles costs more
     /// than the write. Scans the recorded positions, as [`gather_into`](Self::gather_into).
     #[inline]
@@ -250,20 +251,14 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
         let h_i = supports[i];
         buffer.clear();
         debug_assert_eq!(self.columns.len(), positions.len(), "positions not recorded");
-        self.grid.gather_within_squared(&self.columns, positions[i], h_i.max(w), self.drift, buffer);
-        for &(j, d, r2) in buffer.iter() {
-            if j != i && Self::pairs(r2, h_i, supports[j], w) {
+        let pairs = PairReach { own2: h_i * h_i, supports, small: w };
+        self.grid.gather_pairs_squared(&self.columns, positions[i], h_i.max(w), self.drift, pairs, buffer);
+        for &(j, d, _) in buffer.iter() {
+            if j != i {
                 f(j, d);
             }
         }
         self.for_each_large_reaching(positions, supports, i, h_i, f);
-    }
-
-    /// Whether j, at r² from i, pairs with i: within H_i, or small (H_j ≤ w, the rest are
-    /// listed by the large grid) and within H_j.
-    #[inline(always)]
-    fn pairs(r2: T, h_i: T, h_j: T, w: T) -> bool {
-        r2 < h_i * h_i || (h_j <= w && r2 < h_j * h_j)
     }
 }
 

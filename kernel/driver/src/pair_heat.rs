@@ -59,8 +59,9 @@ const PARALLEL_PAIRS: usize = 1 << 14;
 ///
 /// Every particle receives its pairs' heatings in the order of `pairs`, whatever the threads:
 /// the energies are computed in parallel over the pieces, then each thread adds those of the
-/// particles of one contiguous index range (its active slots are contiguous too), reading every
-/// pair and keeping its own, so the sums are the one-thread sums bit for bit.
+/// particles of one contiguous index range (its active slots are contiguous too), reading the
+/// pairs of every piece that reaches its range and keeping its own, so the sums are the
+/// one-thread sums bit for bit.
 pub fn deliver<T: Real, const D: usize>(
     pairs: &[Vec<HeatedPair<T>>],
     slots: &ActiveSlots,
@@ -85,9 +86,26 @@ pub fn deliver<T: Real, const D: usize>(
         (out.to_wake, out.floor_hits) = (owner.to_wake, owner.floor_hits);
         return out;
     }
-    let energies: Vec<Vec<Option<Heating<T>>>> = {
+    // Each piece's energies, with the index range its pairs touch: an owner skips the pieces
+    // outside its range (with the particles in cell order, most pieces lie in one range, so
+    // each owner walks about its share of the pairs, not all of them).
+    let energies: Vec<PieceEnergies<T>> = {
         let steps: &[Step<T, D>] = steps;
-        pairs.par_iter().map(|piece| piece.iter().map(|pair| at.energies(pair, slots, steps)).collect()).collect()
+        pairs
+            .par_iter()
+            .map(|piece| {
+                let (mut lo, mut hi) = (usize::MAX, 0);
+                let e = piece
+                    .iter()
+                    .map(|pair| {
+                        let (i, j) = (pair.i as usize, pair.j as usize);
+                        (lo, hi) = (lo.min(i.min(j)), hi.max(i.max(j)));
+                        at.energies(pair, slots, steps)
+                    })
+                    .collect();
+                (e, lo..=hi)
+            })
+            .collect()
     };
     // Contiguous index ranges, and the active slots within each.
     let n = steps.len();
@@ -103,7 +121,11 @@ pub fn deliver<T: Real, const D: usize>(
         (rest_steps, rest_active, lo, s_lo) = (b, d, hi, s_hi);
     }
     owned.par_iter_mut().for_each(|owner| {
-        for (piece, e) in pairs.iter().zip(&energies) {
+        let range = owner.first..owner.first + owner.steps.len();
+        for (piece, (e, touched)) in pairs.iter().zip(&energies) {
+            if *touched.end() < range.start || *touched.start() >= range.end {
+                continue;
+            }
             for (pair, h) in piece.iter().zip(e) {
                 if let Some(h) = *h {
                     owner.add(pair, h, slots, bins);
@@ -126,6 +148,9 @@ struct Heating<T> {
     before: T,
     after: T,
 }
+
+/// A piece's pair energies, and the particle indices its pairs touch.
+type PieceEnergies<T> = (Vec<Option<Heating<T>>>, core::ops::RangeInclusive<usize>);
 
 /// What a pair's energies depend on besides the pair.
 struct Clock<'a> {
@@ -243,28 +268,43 @@ mod tests {
         let slots = ActiveSlots::new(n, &active);
         let bins: Vec<u8> = active.iter().map(|_| 8 + (uniform(&mut seed) * 4.0) as u8).collect();
         let ends: Vec<Tick> = bins.iter().map(|&b| line.step_end(now, b)).collect();
-        // Pieces of active evaluators with random partners, heatings of both signs, some large
-        // enough to wake their partner or to meet the floor.
-        let pairs: Vec<Vec<HeatedPair<f64>>> = active
-            .chunks(32)
-            .map(|piece| {
-                piece
-                    .iter()
-                    .flat_map(|&i| (0..40).map(move |k| (i, k)))
-                    .map(|(i, _)| HeatedPair {
-                        i,
-                        j: (uniform(&mut seed) * n as f64) as u32,
-                        rate: (uniform(&mut seed) - 0.45) * 200.0,
-                        half_before: uniform(&mut seed) * 1e-3,
-                    })
-                    .collect()
-            })
-            .collect();
+        // Pieces of active evaluators with partners anywhere (every piece reaches both
+        // threads' ranges) or near them in index, as the cell order makes them (most pieces
+        // reach one range only), heatings of both signs, some large enough to wake their
+        // partner or to meet the floor.
+        for spread in [2.0 * n as f64, 200.0] {
+            let pairs: Vec<Vec<HeatedPair<f64>>> = active
+                .chunks(32)
+                .map(|piece| {
+                    piece
+                        .iter()
+                        .flat_map(|&i| (0..40).map(move |k| (i, k)))
+                        .map(|(i, _)| HeatedPair {
+                            i,
+                            j: (f64::from(i) + (uniform(&mut seed) - 0.5) * spread).clamp(0.0, (n - 1) as f64) as u32,
+                            rate: (uniform(&mut seed) - 0.45) * 200.0,
+                            half_before: uniform(&mut seed) * 1e-3,
+                        })
+                        .collect()
+                })
+                .collect();
+            check_two_threads(&pairs, &p, &slots, &line, now, (&active, &bins, &ends));
+        }
+    }
+
+    fn check_two_threads(
+        pairs: &[Vec<HeatedPair<f64>>],
+        p: &Particles<f64, 3>,
+        slots: &ActiveSlots,
+        line: &TimeLine,
+        now: Tick,
+        (active, bins, ends): (&[u32], &[u8], &[Tick]),
+    ) {
         assert!(pairs.iter().map(Vec::len).sum::<usize>() > 2 * PARALLEL_PAIRS);
         let run = |threads: usize| {
             let mut q = p.clone();
             let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
-            let out = pool.install(|| deliver(&pairs, &slots, &mut q, &line, now, (&active, &bins, &ends)));
+            let out = pool.install(|| deliver(pairs, slots, &mut q, line, now, (active, bins, ends)));
             (out, q.steps.iter().map(|s| s.u_half.to_bits()).collect::<Vec<_>>())
         };
         let (one, u_one) = run(1);
