@@ -20,7 +20,7 @@ use crate::pair_heat::HeatedPair;
 use crate::state::{ActiveSlots, Particles};
 use crate::timeline::{Tick, TimeLine};
 use gdisph_kernel::kernels::Kernel;
-use gdisph_kernel::schemes::{Force, Pair, Scheme, Side};
+use gdisph_kernel::schemes::{Force, Pair, Scheme, SchemeVisitor, Side};
 use gdisph_kernel::{Real, Vector};
 use rayon::prelude::*;
 
@@ -82,8 +82,46 @@ type Piece<T, const D: usize> = (Vec<ForceSum<T, D>>, Vec<(usize, Force<T, D>)>,
 /// The summed pair forces on every particle of `active` (in increasing index order, as the
 /// event loop makes it; `slots` its [`ActiveSlots`]), `supports` the current support radii, at
 /// the event `clock`.
+///
+/// The pass is compiled for the [concrete](Scheme::concrete) scheme behind `scheme`: compiled
+/// for a run-time choice, the per-pair code held every scheme's force at once.
 #[allow(clippy::too_many_arguments)]
 pub fn force_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
+    kernel: &K,
+    scheme: &S,
+    neighbours: &Neighbours<T, D>,
+    p: &Particles<T, D>,
+    supports: &[T],
+    active: &[u32],
+    slots: &ActiveSlots,
+    clock: PairClock<'_>,
+) -> Result<ForcePass<T, D>, DriverError> {
+    scheme.concrete(Pass { kernel, neighbours, p, supports, active, slots, clock })
+}
+
+/// [`force_pass`]'s arguments but the scheme.
+struct Pass<'a, T, const D: usize, K> {
+    kernel: &'a K,
+    neighbours: &'a Neighbours<T, D>,
+    p: &'a Particles<T, D>,
+    supports: &'a [T],
+    active: &'a [u32],
+    slots: &'a ActiveSlots,
+    clock: PairClock<'a>,
+}
+
+impl<T: Real, const D: usize, K: Kernel<T, D>> SchemeVisitor<T, D> for Pass<'_, T, D, K> {
+    type Output = Result<ForcePass<T, D>, DriverError>;
+
+    fn visit<S: Scheme<T, D>>(self, scheme: &S) -> Self::Output {
+        let Pass { kernel, neighbours, p, supports, active, slots, clock } = self;
+        force_pass_with(kernel, scheme, neighbours, p, supports, active, slots, clock)
+    }
+}
+
+/// [`force_pass`] for a concrete scheme.
+#[allow(clippy::too_many_arguments)]
+fn force_pass_with<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
     kernel: &K,
     scheme: &S,
     neighbours: &Neighbours<T, D>,

@@ -164,6 +164,11 @@ impl<T: Real, const D: usize> Scheme<T, D> for AnyScheme<T> {
     ) -> Result<(Force<T, D>, Force<T, D>), SchemeError> {
         dispatch_scheme!(self, |s| s.force_pair(kernel, i, j, pair))
     }
+
+    #[inline(always)]
+    fn concrete<V: super::SchemeVisitor<T, D>>(&self, visitor: V) -> V::Output {
+        dispatch_scheme!(self, |s| visitor.visit(s))
+    }
 }
 
 #[cfg(test)]
@@ -188,5 +193,30 @@ mod tests {
             AnyScheme::Disph(d) => assert_eq!(d.viscosity.alpha, 0.5),
             other => panic!("{other:?}"),
         }
+    }
+
+    /// A visitor that reports the concrete scheme type it is run with, and its weight.
+    struct Concrete;
+
+    impl super::super::SchemeVisitor<f64, 3> for Concrete {
+        type Output = (&'static str, Weight);
+        fn visit<S: Scheme<f64, 3>>(self, scheme: &S) -> Self::Output {
+            (S::NAME, scheme.weight())
+        }
+    }
+
+    #[test]
+    fn concrete_runs_the_visitor_with_the_selected_scheme_type() {
+        let gas = IdealGas::new(1.4_f64).unwrap();
+        for kind in SchemeKind::ALL {
+            let any = kind.build(gas, &SchemeOptions::default());
+            let (name, weight) = Scheme::<f64, 3>::concrete(&any, Concrete);
+            // The variants of one type (GSPH's cases, GDISPH's switches) share its name.
+            assert!(kind.name().starts_with(name), "{} ran as {name}", kind.name());
+            assert_eq!(weight, Scheme::<f64, 3>::weight(&any));
+        }
+        // A concrete scheme runs the visitor with itself.
+        let ssph = Ssph { gas, viscosity: Viscosity { alpha: 1.0, beta: 2.0, balsara: false } };
+        assert_eq!(Scheme::<f64, 3>::concrete(&ssph, Concrete).0, "ssph");
     }
 }

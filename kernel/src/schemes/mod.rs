@@ -615,6 +615,22 @@ pub trait Scheme<T: Real, const D: usize>: Copy + Send + Sync + fmt::Debug {
     ) -> Result<(Force<T, D>, Force<T, D>), SchemeError> {
         Ok((self.force(kernel, i, j, pair)?, self.force(kernel, j, i, &pair.reversed())?))
     }
+
+    /// Runs `visitor` with the concrete scheme behind `self`: `self` for a concrete scheme,
+    /// the selected variant for [`AnyScheme`]. A driver's pair loop run through it is compiled
+    /// for one scheme, so that its code holds one scheme's force and not the union of all.
+    #[inline(always)]
+    fn concrete<V: SchemeVisitor<T, D>>(&self, visitor: V) -> V::Output {
+        visitor.visit(self)
+    }
+}
+
+/// A computation generic over the scheme, run by [`Scheme::concrete`] with a concrete one.
+pub trait SchemeVisitor<T: Real, const D: usize> {
+    /// What the computation returns.
+    type Output;
+    /// Run the computation with `scheme`.
+    fn visit<S: Scheme<T, D>>(self, scheme: &S) -> Self::Output;
 }
 
 /// The density-pass finish shared by every scheme (see [`Scheme::finish_density`]), with the
