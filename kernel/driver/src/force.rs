@@ -113,97 +113,83 @@ struct Pass<'a, T, const D: usize, K> {
 impl<T: Real, const D: usize, K: Kernel<T, D>> SchemeVisitor<T, D> for Pass<'_, T, D, K> {
     type Output = Result<ForcePass<T, D>, DriverError>;
 
+    /// [`force_pass`] for a concrete scheme.
     fn visit<S: Scheme<T, D>>(self, scheme: &S) -> Self::Output {
         let Pass { kernel, neighbours, p, supports, active, slots, clock } = self;
-        force_pass_with(kernel, scheme, neighbours, p, supports, active, slots, clock)
-    }
-}
-
-/// [`force_pass`] for a concrete scheme.
-#[allow(clippy::too_many_arguments)]
-fn force_pass_with<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
-    kernel: &K,
-    scheme: &S,
-    neighbours: &Neighbours<T, D>,
-    p: &Particles<T, D>,
-    supports: &[T],
-    active: &[u32],
-    slots: &ActiveSlots,
-    clock: PairClock<'_>,
-) -> Result<ForcePass<T, D>, DriverError> {
-    debug_assert!(active.windows(2).all(|w| w[0] < w[1]), "active particles in increasing order");
-    let gradients = scheme.needs_gradients();
-    let heats = scheme.heats_by_pairs();
-    // Both particles were active at the later of their steps' starts, and neither since.
-    let half_before =
-        |i: usize, j: usize| T::lit(0.5 * clock.line.interval(p.steps[i].t0.max(p.steps[j].t0), clock.now));
-    let mut sums = Vec::with_capacity(active.len());
-    let mut received = vec![Force::<T, D>::default(); active.len()];
-    let mut heated = Vec::new();
-    let one = |i: usize, candidates: &mut Candidates<T, D>, (sums, sent, given): &mut Piece<T, D>| {
-        let me = side(p, i, gradients);
-        let mut sum = ForceSum {
-            force: Force { v_sig: p.derived[i].sound_speed, ..Force::default() },
-            finest_neighbour: 0,
-            coarsest_neighbour: u8::MAX,
-            pairs: 0,
-        };
-        let mut error = None;
-        neighbours.for_each_pair_buffered(&p.positions, supports, i, candidates, |j, d| {
-            let b = p.steps[j].bin;
-            sum.finest_neighbour = sum.finest_neighbour.max(b);
-            sum.coarsest_neighbour = sum.coarsest_neighbour.min(b);
-            sum.pairs += 1;
-            let to = slots.slot(j);
-            if error.is_some() || (to.is_some() && j < i) {
-                // j, active and lower, evaluates this pair and sends i its share.
-                return;
-            }
-            let pair = Pair::new(d);
-            let them = side(p, j, gradients);
-            let result = match to {
-                None => scheme.force(kernel, &me, &them, &pair).map(|f| (f, None)),
-                Some(to) => scheme.force_pair(kernel, &me, &them, &pair).map(|(f, g)| (f, Some((to, g)))),
+        debug_assert!(active.windows(2).all(|w| w[0] < w[1]), "active particles in increasing order");
+        let gradients = scheme.needs_gradients();
+        let heats = scheme.heats_by_pairs();
+        // Both particles were active at the later of their steps' starts, and neither since.
+        let half_before =
+            |i: usize, j: usize| T::lit(0.5 * clock.line.interval(p.steps[i].t0.max(p.steps[j].t0), clock.now));
+        let mut sums = Vec::with_capacity(active.len());
+        let mut received = vec![Force::<T, D>::default(); active.len()];
+        let mut heated = Vec::new();
+        let one = |i: usize, candidates: &mut Candidates<T, D>, (sums, sent, given): &mut Piece<T, D>| {
+            let me = side(p, i, gradients);
+            let mut sum = ForceSum {
+                force: Force { v_sig: p.derived[i].sound_speed, ..Force::default() },
+                finest_neighbour: 0,
+                coarsest_neighbour: u8::MAX,
+                pairs: 0,
             };
-            match result {
-                Ok((f, share)) => {
-                    sum.force.accumulate(&f);
-                    sent.extend(share);
-                    if heats {
-                        let half_before = half_before(i, j);
-                        given.push(HeatedPair { i: i as u32, j: j as u32, rate: f.du_pair, half_before });
+            let mut error = None;
+            neighbours.for_each_pair_buffered(&p.positions, supports, i, candidates, |j, d| {
+                let b = p.steps[j].bin;
+                sum.finest_neighbour = sum.finest_neighbour.max(b);
+                sum.coarsest_neighbour = sum.coarsest_neighbour.min(b);
+                sum.pairs += 1;
+                let to = slots.slot(j);
+                if error.is_some() || (to.is_some() && j < i) {
+                    // j, active and lower, evaluates this pair and sends i its share.
+                    return;
+                }
+                let pair = Pair::new(d);
+                let them = side(p, j, gradients);
+                let result = match to {
+                    None => scheme.force(kernel, &me, &them, &pair).map(|f| (f, None)),
+                    Some(to) => scheme.force_pair(kernel, &me, &them, &pair).map(|(f, g)| (f, Some((to, g)))),
+                };
+                match result {
+                    Ok((f, share)) => {
+                        sum.force.accumulate(&f);
+                        sent.extend(share);
+                        if heats {
+                            let half_before = half_before(i, j);
+                            given.push(HeatedPair { i: i as u32, j: j as u32, rate: f.du_pair, half_before });
+                        }
                     }
+                    Err(source) => error = Some(DriverError::Scheme { id: p.ids[i], source }),
                 }
-                Err(source) => error = Some(DriverError::Scheme { id: p.ids[i], source }),
-            }
-        });
-        sums.push(sum);
-        error.map_or(Ok(()), Err::<(), DriverError>)
-    };
-    for chunk in active.chunks(CHUNK_PER_THREAD * rayon::current_num_threads()) {
-        let pieces: Vec<Result<Piece<T, D>, DriverError>> = chunk
-            .par_chunks(PIECE)
-            .map_init(Vec::new, |candidates, piece| {
-                let mut out = (Vec::with_capacity(piece.len()), Vec::new(), Vec::new());
-                for &i in piece {
-                    one(i as usize, candidates, &mut out)?;
+            });
+            sums.push(sum);
+            error.map_or(Ok(()), Err::<(), DriverError>)
+        };
+        for chunk in active.chunks(CHUNK_PER_THREAD * rayon::current_num_threads()) {
+            let pieces: Vec<Result<Piece<T, D>, DriverError>> = chunk
+                .par_chunks(PIECE)
+                .map_init(Vec::new, |candidates, piece| {
+                    let mut out = (Vec::with_capacity(piece.len()), Vec::new(), Vec::new());
+                    for &i in piece {
+                        one(i as usize, candidates, &mut out)?;
+                    }
+                    Ok(out)
+                })
+                .collect();
+            for r in pieces {
+                let (piece_sums, sent, given) = r?;
+                sums.extend(piece_sums);
+                for (to, g) in sent {
+                    received[to].accumulate(&g);
                 }
-                Ok(out)
-            })
-            .collect();
-        for r in pieces {
-            let (piece_sums, sent, given) = r?;
-            sums.extend(piece_sums);
-            for (to, g) in sent {
-                received[to].accumulate(&g);
-            }
-            if !given.is_empty() {
-                heated.push(given);
+                if !given.is_empty() {
+                    heated.push(given);
+                }
             }
         }
+        for (sum, r) in sums.iter_mut().zip(&received) {
+            sum.force.accumulate(r);
+        }
+        Ok((sums, heated))
     }
-    for (sum, r) in sums.iter_mut().zip(&received) {
-        sum.force.accumulate(r);
-    }
-    Ok((sums, heated))
 }
