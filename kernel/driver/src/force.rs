@@ -16,8 +16,8 @@
 
 use crate::error::DriverError;
 use crate::neighbours::Neighbours;
-use crate::pair_heat::HeatedPair;
-use crate::state::{ActiveSlots, Particles};
+use crate::pair_heat::{Heated, HeatedPair, HeatedPiece, Owners};
+use crate::state::{ActiveSlots, Particles, take_exact};
 use crate::timeline::{Tick, TimeLine};
 use gdisph_kernel::kernels::Kernel;
 use gdisph_kernel::schemes::{Force, Pair, Scheme, SchemeVisitor, Side};
@@ -39,8 +39,9 @@ pub struct ForceSum<T, const D: usize> {
 
 /// The force pass's results: one sum per active particle, and, for a scheme that heats by
 /// pairs, every evaluated pair's heating in a deterministic order, as the pieces listed them
-/// (not copied into one list: that copy was the pass's largest serial part).
-pub type ForcePass<T, const D: usize> = (Vec<ForceSum<T, D>>, Vec<Vec<HeatedPair<T>>>);
+/// (not copied into one list: that copy was the pass's largest serial part), each piece's
+/// listed for the threads that will deliver them.
+pub type ForcePass<T, const D: usize> = (Vec<ForceSum<T, D>>, Heated<T>);
 
 /// The event the force pass evaluates: it tells the time each pair has gone unevaluated, for a
 /// scheme that heats by pairs.
@@ -77,7 +78,7 @@ type Candidates<T, const D: usize> = Vec<(usize, Vector<T, D>, T)>;
 
 /// One piece's results: the sums of its particles in order, the shares sent back to active
 /// partners (slot, force) and the pair heatings.
-type Piece<T, const D: usize> = (Vec<ForceSum<T, D>>, Vec<(usize, Force<T, D>)>, Vec<HeatedPair<T>>);
+type Piece<T, const D: usize> = (Vec<ForceSum<T, D>>, Vec<(usize, Force<T, D>)>, HeatedPiece<T>);
 
 /// The summed pair forces on every particle of `active` (in increasing index order, as the
 /// event loop makes it; `slots` its [`ActiveSlots`]), `supports` the current support radii, at
@@ -124,6 +125,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>> SchemeVisitor<T, D> for Pass<'_, 
             |i: usize, j: usize| T::lit(0.5 * clock.line.interval(p.steps[i].t0.max(p.steps[j].t0), clock.now));
         let mut sums = Vec::with_capacity(active.len());
         let mut received = vec![Force::<T, D>::default(); active.len()];
+        let owners = Owners::new(p.len(), rayon::current_num_threads());
         let mut heated = Vec::new();
         let one = |i: usize, candidates: &mut Candidates<T, D>, (sums, sent, given): &mut Piece<T, D>| {
             let me = side(p, i, gradients);
@@ -156,7 +158,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>> SchemeVisitor<T, D> for Pass<'_, 
                         sent.extend(share);
                         if heats {
                             let half_before = half_before(i, j);
-                            given.push(HeatedPair { i: i as u32, j: j as u32, rate: f.du_pair, half_before });
+                            given.push(&owners, HeatedPair { i: i as u32, j: j as u32, rate: f.du_pair, half_before });
                         }
                     }
                     Err(source) => error = Some(DriverError::Scheme { id: p.ids[i], source }),
@@ -168,13 +170,19 @@ impl<T: Real, const D: usize, K: Kernel<T, D>> SchemeVisitor<T, D> for Pass<'_, 
         for chunk in active.chunks(CHUNK_PER_THREAD * rayon::current_num_threads()) {
             let pieces: Vec<Result<Piece<T, D>, DriverError>> = chunk
                 .par_chunks(PIECE)
-                .map_init(Vec::new, |candidates, piece| {
-                    let mut out = (Vec::with_capacity(piece.len()), Vec::new(), Vec::new());
-                    for &i in piece {
-                        one(i as usize, candidates, &mut out)?;
-                    }
-                    Ok(out)
-                })
+                .map_init(
+                    || (Vec::new(), (Vec::new(), Vec::new(), HeatedPiece::new(&owners))),
+                    |(candidates, scratch), piece| {
+                        // Summed into the worker's buffers and copied out at their final
+                        // lengths: grown from empty per piece, the lists cost a dozen
+                        // reallocations each.
+                        for &i in piece {
+                            one(i as usize, candidates, scratch)?;
+                        }
+                        let (sums, sent, given) = scratch;
+                        Ok((core::mem::take(sums), take_exact(sent), given.take_exact()))
+                    },
+                )
                 .collect();
             for r in pieces {
                 let (piece_sums, sent, given) = r?;
@@ -190,6 +198,6 @@ impl<T: Real, const D: usize, K: Kernel<T, D>> SchemeVisitor<T, D> for Pass<'_, 
         for (sum, r) in sums.iter_mut().zip(&received) {
             sum.force.accumulate(r);
         }
-        Ok((sums, heated))
+        Ok((sums, Heated { owners, pieces: heated }))
     }
 }

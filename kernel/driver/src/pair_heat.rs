@@ -10,7 +10,7 @@
 
 use crate::config::Defaults;
 use crate::kick::U_FLOOR;
-use crate::state::{ActiveSlots, Particles, Step};
+use crate::state::{ActiveSlots, Particles, Step, take_exact};
 use crate::timeline::{Tick, TimeLine};
 use gdisph_kernel::Real;
 use rayon::prelude::*;
@@ -49,21 +49,113 @@ impl<T: Real> Delivered<T> {
     }
 }
 
-/// Below this many heated pairs an event's delivery runs as one pass on one thread.
+/// Below this many heated pairs an event's delivery runs on one thread.
 const PARALLEL_PAIRS: usize = 1 << 14;
 
-/// Delivers `pairs` (in pieces, as the force pass listed them, `slots` that pass's
-/// [`ActiveSlots`]) at tick `now`: the active particles (`active`, in index order, with their
-/// new `bins` and step ends `t1`) get their heating in [`Delivered::active`]; an inactive
-/// partner's joins its u at once (its prediction and its next kick start from `u_half`).
+/// The contiguous index ranges of the particles, one per thread of the delivery, each owned by
+/// one thread: its heatings are applied by that thread alone.
+#[derive(Clone, Debug)]
+pub struct Owners {
+    /// Owner k has the particles `bounds[k]..bounds[k + 1]`.
+    bounds: Vec<usize>,
+}
+
+impl Owners {
+    /// `count` (at least one) ranges of about equal length over `n` particles.
+    pub fn new(n: usize, count: usize) -> Self {
+        let count = count.max(1);
+        Self { bounds: (0..=count).map(|k| n * k / count).collect() }
+    }
+
+    /// How many ranges.
+    pub fn count(&self) -> usize {
+        self.bounds.len() - 1
+    }
+
+    /// The owner of particle `x`.
+    #[inline(always)]
+    pub fn of(&self, x: usize) -> usize {
+        match self.count() {
+            1 => 0,
+            2 => (x >= self.bounds[1]) as usize,
+            c => self.bounds[1..c].partition_point(|&b| b <= x),
+        }
+    }
+
+    /// Owner k's particles.
+    fn range(&self, k: usize) -> core::ops::Range<usize> {
+        self.bounds[k]..self.bounds[k + 1]
+    }
+}
+
+/// The pairs one piece of the force pass heated, listed for the owners of their particles: a
+/// pair is in the list of each owner of one of its two particles, in the order of evaluation,
+/// so that each owner reads only the pairs that heat its particles.
+#[derive(Clone, Debug)]
+pub struct HeatedPiece<T> {
+    lists: Vec<Vec<HeatedPair<T>>>,
+}
+
+impl<T: Copy> HeatedPiece<T> {
+    /// No pairs yet, for `owners`.
+    pub fn new(owners: &Owners) -> Self {
+        Self { lists: vec![Vec::new(); owners.count()] }
+    }
+
+    /// Lists `pair` for the owners of its particles.
+    #[inline(always)]
+    pub fn push(&mut self, owners: &Owners, pair: HeatedPair<T>) {
+        let (a, b) = (owners.of(pair.i as usize), owners.of(pair.j as usize));
+        self.lists[a].push(pair);
+        if b != a {
+            self.lists[b].push(pair);
+        }
+    }
+
+    /// The pairs listed so far, in lists of their exact lengths, leaving these lists empty
+    /// (with their capacity).
+    pub fn take_exact(&mut self) -> Self {
+        Self { lists: self.lists.iter_mut().map(take_exact).collect() }
+    }
+
+    /// Whether no pair was listed.
+    pub fn is_empty(&self) -> bool {
+        self.lists.iter().all(Vec::is_empty)
+    }
+}
+
+/// The pairs a force pass heated, in its pieces' order, and the owners they are listed for.
+#[derive(Clone, Debug)]
+pub struct Heated<T> {
+    /// The index ranges the pieces list their pairs for.
+    pub owners: Owners,
+    /// The pieces that heated a pair.
+    pub pieces: Vec<HeatedPiece<T>>,
+}
+
+impl<T: Copy> Heated<T> {
+    /// Whether no pair was heated.
+    pub fn is_empty(&self) -> bool {
+        self.pieces.is_empty()
+    }
+
+    /// How many pair heatings (a pair between two owners counted for both).
+    fn listed(&self) -> usize {
+        self.pieces.iter().flat_map(|p| &p.lists).map(Vec::len).sum()
+    }
+}
+
+/// Delivers the `heated` pairs (`slots` the force pass's [`ActiveSlots`]) at tick `now`: the
+/// active particles (`active`, in index order, with their new `bins` and step ends `t1`) get
+/// their heating in [`Delivered::active`]; an inactive partner's joins its u at once (its
+/// prediction and its next kick start from `u_half`).
 ///
-/// Every particle receives its pairs' heatings in the order of `pairs`, whatever the threads:
-/// the energies are computed in parallel over the pieces, then each thread adds those of the
-/// particles of one contiguous index range (its active slots are contiguous too), reading the
-/// pairs of every piece that reaches its range and keeping its own, so the sums are the
-/// one-thread sums bit for bit.
+/// Every particle receives its pairs' heatings in the force pass's order of the pairs, whatever
+/// the threads: the owner of its index range applies them, walking its own list of each piece
+/// in the pieces' order, so the sums are the one-thread sums bit for bit; the owners run in
+/// parallel when there are enough pairs, each reading only the pairs that heat its particles.
 pub fn deliver<T: Real, const D: usize>(
-    pairs: &[Vec<HeatedPair<T>>],
+    heated: &Heated<T>,
     slots: &ActiveSlots,
     p: &mut Particles<T, D>,
     line: &TimeLine,
@@ -72,72 +164,75 @@ pub fn deliver<T: Real, const D: usize>(
 ) -> Delivered<T> {
     debug_assert!(active.windows(2).all(|w| w[0] < w[1]), "the active list is in index order");
     let mut out = Delivered::nothing(active.len());
-    let total: usize = pairs.iter().map(Vec::len).sum();
-    let owners = rayon::current_num_threads().min(total / PARALLEL_PAIRS).max(1);
+    let owners = &heated.owners;
     let steps = &mut p.steps;
     let at = Clock { line, now, t1 };
-    if owners == 1 {
+    if owners.count() == 1 || heated.listed() < PARALLEL_PAIRS {
+        // One owner of everything walks the lists in turn: each particle's heatings are all
+        // in its own range's list, in order.
         let mut owner = Owner::new(0, steps, &mut out.active, 0);
-        for pair in pairs.iter().flatten() {
-            if let Some(h) = at.energies(pair, slots, owner.steps) {
-                owner.add(pair, h, slots, bins);
-            }
+        for k in 0..owners.count() {
+            owner.walk(heated, k, owners.range(k), (&at, slots, bins), &[]);
         }
         (out.to_wake, out.floor_hits) = (owner.to_wake, owner.floor_hits);
         return out;
     }
-    // Each piece's energies, with the index range its pairs touch: an owner skips the pieces
-    // outside its range (with the particles in cell order, most pieces lie in one range, so
-    // each owner walks about its share of the pairs, not all of them).
-    let energies: Vec<PieceEnergies<T>> = {
-        let steps: &[Step<T, D>] = steps;
-        pairs
-            .par_iter()
-            .map(|piece| {
-                let (mut lo, mut hi) = (usize::MAX, 0);
-                let e = piece
-                    .iter()
-                    .map(|pair| {
-                        let (i, j) = (pair.i as usize, pair.j as usize);
-                        (lo, hi) = (lo.min(i.min(j)), hi.max(i.max(j)));
-                        at.energies(pair, slots, steps)
-                    })
-                    .collect();
-                (e, lo..=hi)
-            })
-            .collect()
-    };
-    // Contiguous index ranges, and the active slots within each.
-    let n = steps.len();
-    let mut owned: Vec<Owner<'_, T, D>> = Vec::with_capacity(owners);
+    // The step ends, for the owners to read their partners' while the partners' own owners
+    // heat them (the delivery changes no step end).
+    let ends: Vec<Tick> = steps.par_iter().map(|s| s.t1).collect();
+    let mut owned: Vec<Owner<'_, T, D>> = Vec::with_capacity(owners.count());
     let (mut rest_steps, mut rest_active) = (&mut steps[..], &mut out.active[..]);
-    let (mut lo, mut s_lo) = (0, 0);
-    for k in 1..=owners {
-        let hi = n * k / owners;
-        let s_hi = active.partition_point(|&i| (i as usize) < hi);
-        let (a, b) = core::mem::take(&mut rest_steps).split_at_mut(hi - lo);
+    let mut s_lo = 0;
+    for k in 0..owners.count() {
+        let range = owners.range(k);
+        let s_hi = active.partition_point(|&i| (i as usize) < range.end);
+        let (a, b) = core::mem::take(&mut rest_steps).split_at_mut(range.len());
         let (c, d) = core::mem::take(&mut rest_active).split_at_mut(s_hi - s_lo);
-        owned.push(Owner::new(lo, a, c, s_lo));
-        (rest_steps, rest_active, lo, s_lo) = (b, d, hi, s_hi);
+        owned.push(Owner::new(range.start, a, c, s_lo));
+        (rest_steps, rest_active, s_lo) = (b, d, s_hi);
     }
-    owned.par_iter_mut().for_each(|owner| {
-        let range = owner.first..owner.first + owner.steps.len();
-        for (piece, (e, touched)) in pairs.iter().zip(&energies) {
-            if *touched.end() < range.start || *touched.start() >= range.end {
-                continue;
-            }
-            for (pair, h) in piece.iter().zip(e) {
-                if let Some(h) = *h {
-                    owner.add(pair, h, slots, bins);
-                }
-            }
-        }
+    owned.par_iter_mut().enumerate().for_each(|(k, owner)| {
+        owner.walk(heated, k, owners.range(k), (&at, slots, bins), &ends);
     });
     for owner in owned {
         out.to_wake.extend(owner.to_wake);
         out.floor_hits += owner.floor_hits;
     }
     out
+}
+
+/// A pair's heating `h` as its two credits, the evaluating particle's first, each passed to
+/// `f` with the index of the particle it is for.
+#[inline]
+fn credits<T: Real>(
+    pair: &HeatedPair<T>,
+    h: Heating<T>,
+    slots: &ActiveSlots,
+    bins: &[u8],
+    mut f: impl FnMut(usize, Credit<T>),
+) {
+    let (i, j) = (pair.i as usize, pair.j as usize);
+    f(i, Credit::Active { slot: h.slot_i as u32, before: h.before, after: h.after });
+    f(
+        j,
+        match slots.slot(j) {
+            Some(s) => Credit::Active { slot: s as u32, before: h.before, after: h.after },
+            None => Credit::Inactive {
+                j: pair.j,
+                e: h.before + h.after,
+                bin: bins[h.slot_i].saturating_sub(Defaults::PAIR_HEAT_GAP),
+            },
+        },
+    );
+}
+
+/// A pair's heating of one of its particles.
+#[derive(Clone, Copy)]
+enum Credit<T> {
+    /// Of an active particle, by slot: the parts before and after now.
+    Active { slot: u32, before: T, after: T },
+    /// Of an inactive particle, by index: the whole heating, and the bin its heater allows it.
+    Inactive { j: u32, e: T, bin: u8 },
 }
 
 /// One pair's heating per unit mass before now (u̇_pair ½τ_before) and after it (u̇_pair
@@ -149,9 +244,6 @@ struct Heating<T> {
     after: T,
 }
 
-/// A piece's pair energies, and the particle indices its pairs touch.
-type PieceEnergies<T> = (Vec<Option<Heating<T>>>, core::ops::RangeInclusive<usize>);
-
 /// What a pair's energies depend on besides the pair.
 struct Clock<'a> {
     line: &'a TimeLine,
@@ -161,20 +253,21 @@ struct Clock<'a> {
 }
 
 impl Clock<'_> {
-    /// The pair's [`Heating`]; `None` if the evaluating particle is not active (never).
+    /// The pair's [`Heating`], with `inactive_end(j)` the step end of an inactive partner j;
+    /// `None` if the evaluating particle is not active (never).
     #[inline]
-    fn energies<T: Real, const D: usize>(
+    fn energies<T: Real>(
         &self,
         pair: &HeatedPair<T>,
         slots: &ActiveSlots,
-        steps: &[Step<T, D>],
+        inactive_end: impl Fn(usize) -> Tick,
     ) -> Option<Heating<T>> {
         let (i, j) = (pair.i as usize, pair.j as usize);
         let Some(si) = slots.slot(i) else {
             debug_assert!(false, "the evaluating particle {i} is active");
             return None;
         };
-        let end_j = slots.slot(j).map_or(steps[j].t1, |s| self.t1[s]);
+        let end_j = slots.slot(j).map_or_else(|| inactive_end(j), |s| self.t1[s]);
         let half_after = T::lit(0.5 * self.line.interval(self.now, self.t1[si].min(end_j)));
         Some(Heating { slot_i: si, before: pair.rate * pair.half_before, after: pair.rate * half_after })
     }
@@ -196,30 +289,45 @@ impl<'a, T: Real, const D: usize> Owner<'a, T, D> {
         Self { first, steps, slot0, active, to_wake: Vec::new(), floor_hits: 0 }
     }
 
-    /// Adds the pair's heating `h` to those of its two particles that are this range's.
-    #[inline]
-    fn add(&mut self, pair: &HeatedPair<T>, h: Heating<T>, slots: &ActiveSlots, bins: &[u8]) {
+    /// Applies the credits of list `list` of every piece of `heated` to the particles of
+    /// `filter` (within this range), reading the step ends of the partners outside this range
+    /// from `foreign_ends` (by index).
+    fn walk(
+        &mut self,
+        heated: &Heated<T>,
+        list: usize,
+        filter: core::ops::Range<usize>,
+        (at, slots, bins): (&Clock<'_>, &ActiveSlots, &[u8]),
+        foreign_ends: &[Tick],
+    ) {
         let range = self.first..self.first + self.steps.len();
-        let (i, j) = (pair.i as usize, pair.j as usize);
-        let mut credit = |slot: usize| {
-            let a = &mut self.active[slot - self.slot0];
-            a.0 += h.before;
-            a.1 += h.after;
-        };
-        if range.contains(&i) {
-            credit(h.slot_i);
-        }
-        if range.contains(&j) {
-            match slots.slot(j) {
-                Some(s) => credit(s),
-                None => {
-                    let e = h.before + h.after;
-                    let u = &mut self.steps[j - self.first].u_half;
-                    if e.abs() > T::lit(Defaults::PAIR_HEAT_SYNC) * *u {
-                        self.to_wake.push((j, bins[h.slot_i].saturating_sub(Defaults::PAIR_HEAT_GAP)));
+        for pair in heated.pieces.iter().flat_map(|piece| &piece.lists[list]) {
+            let end = |j: usize| if range.contains(&j) { self.steps[j - self.first].t1 } else { foreign_ends[j] };
+            if let Some(h) = at.energies(pair, slots, end) {
+                credits(pair, h, slots, bins, |x, c| {
+                    if filter.contains(&x) {
+                        self.apply(c);
                     }
-                    self.floor_hits += add_pair_heat(u, e) as u64;
+                });
+            }
+        }
+    }
+
+    /// Applies one credit to its particle, which is this range's.
+    #[inline]
+    fn apply(&mut self, c: Credit<T>) {
+        match c {
+            Credit::Active { slot, before, after } => {
+                let a = &mut self.active[slot as usize - self.slot0];
+                a.0 += before;
+                a.1 += after;
+            }
+            Credit::Inactive { j, e, bin } => {
+                let u = &mut self.steps[j as usize - self.first].u_half;
+                if e.abs() > T::lit(Defaults::PAIR_HEAT_SYNC) * *u {
+                    self.to_wake.push((j as usize, bin));
                 }
+                self.floor_hits += add_pair_heat(u, e) as u64;
             }
         }
     }
@@ -292,6 +400,19 @@ mod tests {
         }
     }
 
+    #[test]
+    fn each_particle_has_one_owner_whose_range_holds_it() {
+        for (n, count) in [(1, 1), (5, 2), (7, 3), (1000, 2), (1001, 7), (3, 8)] {
+            let owners = Owners::new(n, count);
+            assert_eq!(owners.range(0).start, 0);
+            assert_eq!(owners.range(owners.count() - 1).end, n);
+            for x in 0..n {
+                let k = owners.of(x);
+                assert!(owners.range(k).contains(&x), "n {n}, {count} owners: particle {x} given to {k}");
+            }
+        }
+    }
+
     fn check_two_threads(
         pairs: &[Vec<HeatedPair<f64>>],
         p: &Particles<f64, 3>,
@@ -300,11 +421,22 @@ mod tests {
         now: Tick,
         (active, bins, ends): (&[u32], &[u8], &[Tick]),
     ) {
-        assert!(pairs.iter().map(Vec::len).sum::<usize>() > 2 * PARALLEL_PAIRS);
         let run = |threads: usize| {
+            // The pieces listed for one owner per thread, as the force pass lists them.
+            let owners = Owners::new(p.len(), threads);
+            let pieces = pairs
+                .iter()
+                .map(|piece| {
+                    let mut listed = HeatedPiece::new(&owners);
+                    piece.iter().for_each(|&pair| listed.push(&owners, pair));
+                    listed
+                })
+                .collect();
+            let heated = Heated { owners, pieces };
+            assert!(heated.listed() > 2 * PARALLEL_PAIRS);
             let mut q = p.clone();
             let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
-            let out = pool.install(|| deliver(pairs, slots, &mut q, line, now, (active, bins, ends)));
+            let out = pool.install(|| deliver(&heated, slots, &mut q, line, now, (active, bins, ends)));
             (out, q.steps.iter().map(|s| s.u_half.to_bits()).collect::<Vec<_>>())
         };
         let (one, u_one) = run(1);

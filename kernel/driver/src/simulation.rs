@@ -25,8 +25,8 @@ use crate::error::DriverError;
 use crate::force::{ForceSum, PairClock, force_pass};
 use crate::kick::{U_FLOOR, kick};
 use crate::neighbours::Neighbours;
-use crate::pair_heat::{Delivered, HeatedPair, add_pair_heat, deliver};
-use crate::state::{ActiveSlots, Particles, Step};
+use crate::pair_heat::{Delivered, Heated, add_pair_heat, deliver};
+use crate::state::{ActiveSlots, Particles, Step, split_at_active};
 use crate::timeline::{Tick, TimeLine};
 use crate::timestep::{bin_at, wanted_dt, woken_end};
 use gdisph_kernel::kernels::Kernel;
@@ -115,7 +115,7 @@ pub struct Simulation<T: Real, const D: usize, K, S> {
     now: Tick,
     /// The pairs the last force pass heated, with that pass's active slots, for `start_steps`
     /// to deliver (docs/equations.md §7.8); `None` when no pair heats.
-    heated: Option<(Vec<Vec<HeatedPair<T>>>, ActiveSlots)>,
+    heated: Option<(Heated<T>, ActiveSlots)>,
     /// The next event's tick as the last event left the steps (`None`: not known, scan them).
     next: Option<Tick>,
     counters: Counters,
@@ -517,29 +517,54 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
             None => Delivered::nothing(active.len()),
         };
         self.counters.cooling_floor_hits += heat.floor_hits;
-        for (k, ((&i, s), &b)) in active.iter().zip(sums).zip(bins).enumerate() {
-            let i = i as usize;
-            let step = &mut self.p.steps[i];
-            let tau = T::lit(self.line.interval(step.t0, now));
-            let t1 = ends[k];
-            let next_kick = T::lit(0.5 * self.line.interval(now, t1));
-            let (before, after) = heat.active[k];
-            let before_floor = add_pair_heat(&mut step.u_half, before);
-            let out = kick(step, &mut self.p.work[i], &s.force, tau, next_kick);
-            let pair_floor = before_floor | add_pair_heat(&mut step.u_half, after);
-            step.t0 = now;
-            step.t1 = t1;
-            step.bin = b;
-            self.p.fresh[i] = self.p.derived[i];
-            self.counters.finest_bin = self.counters.finest_bin.max(b);
-            self.counters.energy_corrections_skipped += out.correction_skipped as u64;
-            self.counters.cooling_floor_hits += (out.floor_hit || pair_floor) as u64;
-            if out.unphysical {
-                return Err(DriverError::Unphysical {
-                    id: self.p.ids[i],
-                    time: self.time(),
-                    u: self.p.work[i].u.as_f64(),
-                });
+        // The kicks, in parallel over chunks of the active list, each on the pieces of the
+        // arrays that hold its particles.
+        const KICKS: usize = 512;
+        let line = &self.line;
+        let Particles { steps, work, fresh, derived, ids, .. } = &mut self.p;
+        let (derived, ids) = (&*derived, &*ids);
+        let pieces: Vec<_> = split_at_active(steps, active, KICKS)
+            .into_iter()
+            .zip(split_at_active(work, active, KICKS))
+            .zip(split_at_active(fresh, active, KICKS))
+            .zip(active.chunks(KICKS))
+            .enumerate()
+            .collect();
+        let tallies: Vec<KickTally> = pieces
+            .into_par_iter()
+            .map(|(c, ((((first, steps), (_, work)), (_, fresh)), chunk))| {
+                let mut tally = KickTally::default();
+                for (m, &i) in chunk.iter().enumerate() {
+                    let (k, i) = (c * KICKS + m, i as usize);
+                    let (step, w) = (&mut steps[i - first], &mut work[i - first]);
+                    let tau = T::lit(line.interval(step.t0, now));
+                    let t1 = ends[k];
+                    let next_kick = T::lit(0.5 * line.interval(now, t1));
+                    let (before, after) = heat.active[k];
+                    let before_floor = add_pair_heat(&mut step.u_half, before);
+                    let out = kick(step, w, &sums[k].force, tau, next_kick);
+                    let pair_floor = before_floor | add_pair_heat(&mut step.u_half, after);
+                    step.t0 = now;
+                    step.t1 = t1;
+                    step.bin = bins[k];
+                    fresh[i - first] = derived[i];
+                    tally.finest_bin = tally.finest_bin.max(bins[k]);
+                    tally.corrections_skipped += out.correction_skipped as u64;
+                    tally.floor_hits += (out.floor_hit || pair_floor) as u64;
+                    if out.unphysical {
+                        tally.unphysical = Some((ids[i], w.u.as_f64()));
+                        break;
+                    }
+                }
+                tally
+            })
+            .collect();
+        for t in tallies {
+            self.counters.finest_bin = self.counters.finest_bin.max(t.finest_bin);
+            self.counters.energy_corrections_skipped += t.corrections_skipped;
+            self.counters.cooling_floor_hits += t.floor_hits;
+            if let Some((id, u)) = t.unphysical {
+                return Err(DriverError::Unphysical { id, time: self.time(), u });
             }
         }
         Ok(heat.to_wake)
@@ -581,6 +606,16 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         }
         earliest
     }
+}
+
+/// What the kicks of one chunk of active particles counted, and the first particle whose kick
+/// gave an unphysical state (id, u).
+#[derive(Default)]
+struct KickTally {
+    finest_bin: u8,
+    corrections_skipped: u64,
+    floor_hits: u64,
+    unphysical: Option<(u64, f64)>,
 }
 
 /// What [`Simulation::drift_and_predict`] finds besides the drifted and predicted particles.

@@ -113,6 +113,32 @@ impl<T: Real, const D: usize> Particles<T, D> {
     }
 }
 
+/// The entries of `buffer` in a vector of their exact length, leaving `buffer` empty with its
+/// capacity: a worker's buffer reused over many small pieces costs one allocation per piece
+/// instead of the dozen a vector grown from empty takes.
+pub fn take_exact<X: Clone>(buffer: &mut Vec<X>) -> Vec<X> {
+    let out = buffer.to_vec();
+    buffer.clear();
+    out
+}
+
+/// `data` (one entry per particle) cut into disjoint pieces, one per chunk of `chunk` particles
+/// of `active` (in increasing index order), each with the index of its first entry: a piece
+/// runs from its chunk's first index (0 for the first) to the next chunk's, so it holds its
+/// chunk's particles and the chunks can be updated in parallel.
+pub fn split_at_active<'a, X>(mut data: &'a mut [X], active: &[u32], chunk: usize) -> Vec<(usize, &'a mut [X])> {
+    let mut pieces = Vec::with_capacity(active.len().div_ceil(chunk.max(1)));
+    let mut first = 0;
+    for c in active.chunks(chunk.max(1)).skip(1) {
+        let cut = c[0] as usize;
+        let (piece, rest) = core::mem::take(&mut data).split_at_mut(cut - first);
+        pieces.push((first, piece));
+        (data, first) = (rest, cut);
+    }
+    pieces.push((first, data));
+    pieces
+}
+
 /// Where each particle stands in the list of the active ones (`None` when inactive): built once
 /// per evaluation, it tells the density pass which partners are inactive and the force pass
 /// where to send an active partner's share.
@@ -142,5 +168,27 @@ impl ActiveSlots {
     #[inline(always)]
     pub fn is_active(&self, j: usize) -> bool {
         self.0[j] != Self::INACTIVE
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_pieces_cut_at_the_active_chunks_hold_each_chunk_and_cover_the_array() {
+        let n = 100;
+        for (active, chunk) in
+            [(vec![], 4), (vec![0u32], 4), (vec![3, 4, 9, 10, 50, 51, 52, 99], 3), ((0..100).collect(), 7)]
+        {
+            let mut data: Vec<usize> = (0..n).collect();
+            let pieces = split_at_active(&mut data, &active, chunk);
+            assert_eq!(pieces.len(), active.len().div_ceil(chunk).max(1));
+            assert_eq!(pieces.iter().map(|(_, p)| p.len()).sum::<usize>(), n, "the pieces cover the array");
+            for ((first, piece), c) in pieces.iter().zip(active.chunks(chunk)) {
+                assert!(piece.iter().enumerate().all(|(k, &x)| x == first + k), "a piece starts at its first index");
+                assert!(c.iter().all(|&i| (*first..first + piece.len()).contains(&(i as usize))), "its chunk is in it");
+            }
+        }
     }
 }
