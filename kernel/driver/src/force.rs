@@ -16,8 +16,8 @@
 
 use crate::error::DriverError;
 use crate::neighbours::Neighbours;
-use crate::pair_heat::{Heated, HeatedPair, HeatedPiece, Owners};
-use crate::state::{ActiveSlots, Particles, take_exact};
+use crate::pair_heat::{Heated, HeatedPair, HeatedPiece};
+use crate::state::{ActiveSlots, Owners, Particles, take_exact};
 use crate::timeline::{Tick, TimeLine};
 use gdisph_kernel::kernels::Kernel;
 use gdisph_kernel::schemes::{Force, Pair, Scheme, SchemeVisitor, Side};
@@ -77,8 +77,8 @@ const PIECE: usize = 32;
 type Candidates<T, const D: usize> = Vec<(usize, Vector<T, D>, T)>;
 
 /// One piece's results: the sums of its particles in order, the shares sent back to active
-/// partners (slot, force) and the pair heatings.
-type Piece<T, const D: usize> = (Vec<ForceSum<T, D>>, Vec<(usize, Force<T, D>)>, HeatedPiece<T>);
+/// partners (slot, force), listed for the owners of the slots, and the pair heatings.
+type Piece<T, const D: usize> = (Vec<ForceSum<T, D>>, Vec<Vec<(usize, Force<T, D>)>>, HeatedPiece<T>);
 
 /// The summed pair forces on every particle of `active` (in increasing index order, as the
 /// event loop makes it; `slots` its [`ActiveSlots`]), `supports` the current support radii, at
@@ -124,8 +124,8 @@ impl<T: Real, const D: usize, K: Kernel<T, D>> SchemeVisitor<T, D> for Pass<'_, 
         let half_before =
             |i: usize, j: usize| T::lit(0.5 * clock.line.interval(p.steps[i].t0.max(p.steps[j].t0), clock.now));
         let mut sums = Vec::with_capacity(active.len());
-        let mut received = vec![Force::<T, D>::default(); active.len()];
         let owners = Owners::new(p.len(), rayon::current_num_threads());
+        let slot_owners = Owners::new(active.len(), rayon::current_num_threads());
         let mut heated = Vec::new();
         let one = |i: usize, candidates: &mut Candidates<T, D>, (sums, sent, given): &mut Piece<T, D>| {
             let me = side(p, i, gradients);
@@ -155,7 +155,9 @@ impl<T: Real, const D: usize, K: Kernel<T, D>> SchemeVisitor<T, D> for Pass<'_, 
                 match result {
                     Ok((f, share)) => {
                         sum.force.accumulate(&f);
-                        sent.extend(share);
+                        if let Some((to, g)) = share {
+                            sent[slot_owners.of(to)].push((to, g));
+                        }
                         if heats {
                             let half_before = half_before(i, j);
                             given.push(&owners, HeatedPair { i: i as u32, j: j as u32, rate: f.du_pair, half_before });
@@ -167,11 +169,12 @@ impl<T: Real, const D: usize, K: Kernel<T, D>> SchemeVisitor<T, D> for Pass<'_, 
             sums.push(sum);
             error.map_or(Ok(()), Err::<(), DriverError>)
         };
+        let mut received = vec![Force::<T, D>::default(); active.len()];
         for chunk in active.chunks(CHUNK_PER_THREAD * rayon::current_num_threads()) {
             let pieces: Vec<Result<Piece<T, D>, DriverError>> = chunk
                 .par_chunks(PIECE)
                 .map_init(
-                    || (Vec::new(), (Vec::new(), Vec::new(), HeatedPiece::new(&owners))),
+                    || (Vec::new(), (Vec::new(), vec![Vec::new(); slot_owners.count()], HeatedPiece::new(&owners))),
                     |(candidates, scratch), piece| {
                         // Summed into the worker's buffers and copied out at their final
                         // lengths: grown from empty per piece, the lists cost a dozen
@@ -180,16 +183,29 @@ impl<T: Real, const D: usize, K: Kernel<T, D>> SchemeVisitor<T, D> for Pass<'_, 
                             one(i as usize, candidates, scratch)?;
                         }
                         let (sums, sent, given) = scratch;
-                        Ok((core::mem::take(sums), take_exact(sent), given.take_exact()))
+                        Ok((core::mem::take(sums), sent.iter_mut().map(take_exact).collect(), given.take_exact()))
                     },
                 )
                 .collect();
-            for r in pieces {
-                let (piece_sums, sent, given) = r?;
-                sums.extend(piece_sums);
-                for (to, g) in sent {
-                    received[to].accumulate(&g);
+            let pieces = pieces.into_iter().collect::<Result<Vec<_>, _>>()?;
+            // Each owner of a range of slots adds the shares sent to it, in the pieces' order.
+            let mut rest = &mut received[..];
+            let mut owned = Vec::with_capacity(slot_owners.count());
+            for k in 0..slot_owners.count() {
+                let (mine, others) = core::mem::take(&mut rest).split_at_mut(slot_owners.range(k).len());
+                owned.push((k, mine));
+                rest = others;
+            }
+            owned.into_par_iter().for_each(|(k, mine)| {
+                let first = slot_owners.range(k).start;
+                for (_, sent, _) in &pieces {
+                    for (to, g) in &sent[k] {
+                        mine[to - first].accumulate(g);
+                    }
                 }
+            });
+            for (piece_sums, _, given) in pieces {
+                sums.extend(piece_sums);
                 if !given.is_empty() {
                     heated.push(given);
                 }

@@ -10,7 +10,7 @@
 
 use crate::config::Defaults;
 use crate::kick::U_FLOOR;
-use crate::state::{ActiveSlots, Particles, Step, take_exact};
+use crate::state::{ActiveSlots, Owners, Particles, Step, take_exact};
 use crate::timeline::{Tick, TimeLine};
 use gdisph_kernel::Real;
 use rayon::prelude::*;
@@ -51,42 +51,6 @@ impl<T: Real> Delivered<T> {
 
 /// Below this many heated pairs an event's delivery runs on one thread.
 const PARALLEL_PAIRS: usize = 1 << 14;
-
-/// The contiguous index ranges of the particles, one per thread of the delivery, each owned by
-/// one thread: its heatings are applied by that thread alone.
-#[derive(Clone, Debug)]
-pub struct Owners {
-    /// Owner k has the particles `bounds[k]..bounds[k + 1]`.
-    bounds: Vec<usize>,
-}
-
-impl Owners {
-    /// `count` (at least one) ranges of about equal length over `n` particles.
-    pub fn new(n: usize, count: usize) -> Self {
-        let count = count.max(1);
-        Self { bounds: (0..=count).map(|k| n * k / count).collect() }
-    }
-
-    /// How many ranges.
-    pub fn count(&self) -> usize {
-        self.bounds.len() - 1
-    }
-
-    /// The owner of particle `x`.
-    #[inline(always)]
-    pub fn of(&self, x: usize) -> usize {
-        match self.count() {
-            1 => 0,
-            2 => (x >= self.bounds[1]) as usize,
-            c => self.bounds[1..c].partition_point(|&b| b <= x),
-        }
-    }
-
-    /// Owner k's particles.
-    fn range(&self, k: usize) -> core::ops::Range<usize> {
-        self.bounds[k]..self.bounds[k + 1]
-    }
-}
 
 /// The pairs one piece of the force pass heated, listed for the owners of their particles: a
 /// pair is in the list of each owner of one of its two particles, in the order of evaluation,
@@ -397,19 +361,6 @@ mod tests {
                 })
                 .collect();
             check_two_threads(&pairs, &p, &slots, &line, now, (&active, &bins, &ends));
-        }
-    }
-
-    #[test]
-    fn each_particle_has_one_owner_whose_range_holds_it() {
-        for (n, count) in [(1, 1), (5, 2), (7, 3), (1000, 2), (1001, 7), (3, 8)] {
-            let owners = Owners::new(n, count);
-            assert_eq!(owners.range(0).start, 0);
-            assert_eq!(owners.range(owners.count() - 1).end, n);
-            for x in 0..n {
-                let k = owners.of(x);
-                assert!(owners.range(k).contains(&x), "n {n}, {count} owners: particle {x} given to {k}");
-            }
         }
     }
 

@@ -113,6 +113,43 @@ impl<T: Real, const D: usize> Particles<T, D> {
     }
 }
 
+/// Contiguous index ranges over n items (particles, or active slots), one per thread, each owned
+/// by one thread: what is added to an item is added by its range's thread alone, in a fixed
+/// order, so that sums do not depend on the thread count.
+#[derive(Clone, Debug)]
+pub struct Owners {
+    /// Owner k has the particles `bounds[k]..bounds[k + 1]`.
+    bounds: Vec<usize>,
+}
+
+impl Owners {
+    /// `count` (at least one) ranges of about equal length over `n` items.
+    pub fn new(n: usize, count: usize) -> Self {
+        let count = count.max(1);
+        Self { bounds: (0..=count).map(|k| n * k / count).collect() }
+    }
+
+    /// How many ranges.
+    pub fn count(&self) -> usize {
+        self.bounds.len() - 1
+    }
+
+    /// The owner of item `x`.
+    #[inline(always)]
+    pub fn of(&self, x: usize) -> usize {
+        match self.count() {
+            1 => 0,
+            2 => (x >= self.bounds[1]) as usize,
+            c => self.bounds[1..c].partition_point(|&b| b <= x),
+        }
+    }
+
+    /// Owner k's items.
+    pub fn range(&self, k: usize) -> core::ops::Range<usize> {
+        self.bounds[k]..self.bounds[k + 1]
+    }
+}
+
 /// The entries of `buffer` in a vector of their exact length, leaving `buffer` empty with its
 /// capacity: a worker's buffer reused over many small pieces costs one allocation per piece
 /// instead of the dozen a vector grown from empty takes.
@@ -174,6 +211,19 @@ impl ActiveSlots {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn each_item_has_one_owner_whose_range_holds_it() {
+        for (n, count) in [(1, 1), (5, 2), (7, 3), (1000, 2), (1001, 7), (3, 8)] {
+            let owners = Owners::new(n, count);
+            assert_eq!(owners.range(0).start, 0);
+            assert_eq!(owners.range(owners.count() - 1).end, n);
+            for x in 0..n {
+                let k = owners.of(x);
+                assert!(owners.range(k).contains(&x), "n {n}, {count} owners: item {x} given to {k}");
+            }
+        }
+    }
 
     #[test]
     fn the_pieces_cut_at_the_active_chunks_hold_each_chunk_and_cover_the_array() {
