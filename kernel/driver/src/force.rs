@@ -189,14 +189,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>> SchemeVisitor<T, D> for Pass<'_, 
                 .collect();
             let pieces = pieces.into_iter().collect::<Result<Vec<_>, _>>()?;
             // Each owner of a range of slots adds the shares sent to it, in the pieces' order.
-            let mut rest = &mut received[..];
-            let mut owned = Vec::with_capacity(slot_owners.count());
-            for k in 0..slot_owners.count() {
-                let (mine, others) = core::mem::take(&mut rest).split_at_mut(slot_owners.range(k).len());
-                owned.push((k, mine));
-                rest = others;
-            }
-            owned.into_par_iter().for_each(|(k, mine)| {
+            slot_owners.split_mut(&mut received).into_par_iter().enumerate().for_each(|(k, mine)| {
                 let first = slot_owners.range(k).start;
                 for (_, sent, _) in &pieces {
                     for (to, g) in &sent[k] {

@@ -144,16 +144,16 @@ pub fn deliver<T: Real, const D: usize>(
     // The step ends, for the owners to read their partners' while the partners' own owners
     // heat them (the delivery changes no step end).
     let ends: Vec<Tick> = steps.par_iter().map(|s| s.t1).collect();
-    let mut owned: Vec<Owner<'_, T, D>> = Vec::with_capacity(owners.count());
-    let (mut rest_steps, mut rest_active) = (&mut steps[..], &mut out.active[..]);
+    let mut rest_active = &mut out.active[..];
     let mut s_lo = 0;
-    for k in 0..owners.count() {
+    let mut owned: Vec<Owner<'_, T, D>> = Vec::with_capacity(owners.count());
+    for (k, steps) in owners.split_mut(steps).into_iter().enumerate() {
+        // The active slots of a contiguous index range are contiguous.
         let range = owners.range(k);
         let s_hi = active.partition_point(|&i| (i as usize) < range.end);
-        let (a, b) = core::mem::take(&mut rest_steps).split_at_mut(range.len());
-        let (c, d) = core::mem::take(&mut rest_active).split_at_mut(s_hi - s_lo);
-        owned.push(Owner::new(range.start, a, c, s_lo));
-        (rest_steps, rest_active, s_lo) = (b, d, s_hi);
+        let (mine, rest) = core::mem::take(&mut rest_active).split_at_mut(s_hi - s_lo);
+        owned.push(Owner::new(range.start, steps, mine, s_lo));
+        (rest_active, s_lo) = (rest, s_hi);
     }
     owned.par_iter_mut().enumerate().for_each(|(k, owner)| {
         owner.walk(heated, k, owners.range(k), (&at, slots, bins), &ends);

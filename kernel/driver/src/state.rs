@@ -148,6 +148,18 @@ impl Owners {
     pub fn range(&self, k: usize) -> core::ops::Range<usize> {
         self.bounds[k]..self.bounds[k + 1]
     }
+
+    /// `data` (one entry per item) cut into the owners' ranges, in order.
+    pub fn split_mut<'a, X>(&self, mut data: &'a mut [X]) -> Vec<&'a mut [X]> {
+        debug_assert_eq!(data.len(), self.bounds[self.count()]);
+        (0..self.count())
+            .map(|k| {
+                let (mine, rest) = core::mem::take(&mut data).split_at_mut(self.range(k).len());
+                data = rest;
+                mine
+            })
+            .collect()
+    }
 }
 
 /// The entries of `buffer` in a vector of their exact length, leaving `buffer` empty with its
