@@ -10,7 +10,7 @@
 
 use crate::config::Defaults;
 use crate::kick::U_FLOOR;
-use crate::state::{ActiveSlots, Owners, Particles, Step, take_exact};
+use crate::state::{ActiveSlots, Owners, Particles, Step, split_at_starts, take_exact};
 use crate::timeline::{Tick, TimeLine};
 use gdisph_kernel::Real;
 use rayon::prelude::*;
@@ -144,17 +144,16 @@ pub fn deliver<T: Real, const D: usize>(
     // The step ends, for the owners to read their partners' while the partners' own owners
     // heat them (the delivery changes no step end).
     let ends: Vec<Tick> = steps.par_iter().map(|s| s.t1).collect();
-    let mut rest_active = &mut out.active[..];
-    let mut s_lo = 0;
-    let mut owned: Vec<Owner<'_, T, D>> = Vec::with_capacity(owners.count());
-    for (k, steps) in owners.split_mut(steps).into_iter().enumerate() {
-        // The active slots of a contiguous index range are contiguous.
-        let range = owners.range(k);
-        let s_hi = active.partition_point(|&i| (i as usize) < range.end);
-        let (mine, rest) = core::mem::take(&mut rest_active).split_at_mut(s_hi - s_lo);
-        owned.push(Owner::new(range.start, steps, mine, s_lo));
-        (rest_active, s_lo) = (rest, s_hi);
-    }
+    // The active slots of a contiguous index range are contiguous.
+    let slot_starts: Vec<usize> =
+        (0..owners.count()).map(|k| active.partition_point(|&i| (i as usize) < owners.range(k).start)).collect();
+    let mut owned: Vec<Owner<'_, T, D>> = owners
+        .split_mut(steps)
+        .into_iter()
+        .zip(split_at_starts(&mut out.active, &slot_starts))
+        .enumerate()
+        .map(|(k, (steps, slots))| Owner::new(owners.range(k).start, steps, slots, slot_starts[k]))
+        .collect();
     owned.par_iter_mut().enumerate().for_each(|(k, owner)| {
         owner.walk(heated, k, owners.range(k), (&at, slots, bins), &ends);
     });

@@ -26,7 +26,7 @@ use crate::force::{ForceSum, PairClock, force_pass};
 use crate::kick::{U_FLOOR, kick};
 use crate::neighbours::Neighbours;
 use crate::pair_heat::{Delivered, Heated, add_pair_heat, deliver};
-use crate::state::{ActiveSlots, Particles, Step, split_at_active};
+use crate::state::{ActiveSlots, Particles, Step, active_chunk_starts, split_at_starts};
 use crate::timeline::{Tick, TimeLine};
 use crate::timestep::{bin_at, wanted_dt, woken_end};
 use gdisph_kernel::kernels::Kernel;
@@ -523,16 +523,18 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         let line = &self.line;
         let Particles { steps, work, fresh, derived, ids, .. } = &mut self.p;
         let (derived, ids) = (&*derived, &*ids);
-        let pieces: Vec<_> = split_at_active(steps, active, KICKS)
+        let starts = active_chunk_starts(active, KICKS);
+        let pieces: Vec<_> = split_at_starts(steps, &starts)
             .into_iter()
-            .zip(split_at_active(work, active, KICKS))
-            .zip(split_at_active(fresh, active, KICKS))
+            .zip(split_at_starts(work, &starts))
+            .zip(split_at_starts(fresh, &starts))
             .zip(active.chunks(KICKS))
             .enumerate()
             .collect();
         let tallies: Vec<KickTally> = pieces
             .into_par_iter()
-            .map(|(c, ((((first, steps), (_, work)), (_, fresh)), chunk))| {
+            .map(|(c, (((steps, work), fresh), chunk))| {
+                let first = starts[c];
                 let mut tally = KickTally::default();
                 for (m, &i) in chunk.iter().enumerate() {
                     let (k, i) = (c * KICKS + m, i as usize);

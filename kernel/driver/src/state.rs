@@ -150,15 +150,9 @@ impl Owners {
     }
 
     /// `data` (one entry per item) cut into the owners' ranges, in order.
-    pub fn split_mut<'a, X>(&self, mut data: &'a mut [X]) -> Vec<&'a mut [X]> {
+    pub fn split_mut<'a, X>(&self, data: &'a mut [X]) -> Vec<&'a mut [X]> {
         debug_assert_eq!(data.len(), self.bounds[self.count()]);
-        (0..self.count())
-            .map(|k| {
-                let (mine, rest) = core::mem::take(&mut data).split_at_mut(self.range(k).len());
-                data = rest;
-                mine
-            })
-            .collect()
+        split_at_starts(data, &self.bounds[..self.count()])
     }
 }
 
@@ -171,21 +165,28 @@ pub fn take_exact<X: Clone>(buffer: &mut Vec<X>) -> Vec<X> {
     out
 }
 
-/// `data` (one entry per particle) cut into disjoint pieces, one per chunk of `chunk` particles
-/// of `active` (in increasing index order), each with the index of its first entry: a piece
-/// runs from its chunk's first index (0 for the first) to the next chunk's, so it holds its
-/// chunk's particles and the chunks can be updated in parallel.
-pub fn split_at_active<'a, X>(mut data: &'a mut [X], active: &[u32], chunk: usize) -> Vec<(usize, &'a mut [X])> {
-    let mut pieces = Vec::with_capacity(active.len().div_ceil(chunk.max(1)));
-    let mut first = 0;
-    for c in active.chunks(chunk.max(1)).skip(1) {
-        let cut = c[0] as usize;
-        let (piece, rest) = core::mem::take(&mut data).split_at_mut(cut - first);
-        pieces.push((first, piece));
-        (data, first) = (rest, cut);
-    }
-    pieces.push((first, data));
-    pieces
+/// `data` cut into consecutive pieces, piece k from `starts[k]` (increasing, the first 0) to the
+/// next start (the last to the end).
+pub fn split_at_starts<'a, X>(mut data: &'a mut [X], starts: &[usize]) -> Vec<&'a mut [X]> {
+    debug_assert!(starts.first() == Some(&0) && starts.windows(2).all(|w| w[0] <= w[1]));
+    let ends = starts.iter().skip(1).copied().chain([data.len()]);
+    starts
+        .iter()
+        .zip(ends)
+        .map(|(&start, end)| {
+            let (piece, rest) = core::mem::take(&mut data).split_at_mut(end - start);
+            data = rest;
+            piece
+        })
+        .collect()
+}
+
+/// Where to cut the particle arrays so that each chunk of `chunk` particles of `active` (in
+/// increasing index order) has a piece of its own ([`split_at_starts`]): a piece runs from its
+/// chunk's first index (0 for the first) to the next chunk's, so the chunks can be updated in
+/// parallel.
+pub fn active_chunk_starts(active: &[u32], chunk: usize) -> Vec<usize> {
+    core::iter::once(0).chain(active.chunks(chunk.max(1)).skip(1).map(|c| c[0] as usize)).collect()
 }
 
 /// Where each particle stands in the list of the active ones (`None` when inactive): built once
@@ -244,12 +245,13 @@ mod tests {
             [(vec![], 4), (vec![0u32], 4), (vec![3, 4, 9, 10, 50, 51, 52, 99], 3), ((0..100).collect(), 7)]
         {
             let mut data: Vec<usize> = (0..n).collect();
-            let pieces = split_at_active(&mut data, &active, chunk);
+            let starts = active_chunk_starts(&active, chunk);
+            let pieces = split_at_starts(&mut data, &starts);
             assert_eq!(pieces.len(), active.len().div_ceil(chunk).max(1));
-            assert_eq!(pieces.iter().map(|(_, p)| p.len()).sum::<usize>(), n, "the pieces cover the array");
-            for ((first, piece), c) in pieces.iter().zip(active.chunks(chunk)) {
+            assert_eq!(pieces.iter().map(|p| p.len()).sum::<usize>(), n, "the pieces cover the array");
+            for ((&first, piece), c) in starts.iter().zip(&pieces).zip(active.chunks(chunk)) {
                 assert!(piece.iter().enumerate().all(|(k, &x)| x == first + k), "a piece starts at its first index");
-                assert!(c.iter().all(|&i| (*first..first + piece.len()).contains(&(i as usize))), "its chunk is in it");
+                assert!(c.iter().all(|&i| (first..first + piece.len()).contains(&(i as usize))), "its chunk is in it");
             }
         }
     }
