@@ -511,7 +511,10 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
     ) -> Result<Vec<(usize, u8)>, DriverError> {
         let now = self.now;
         let end = self.line.end();
-        let ends: Vec<Tick> = bins.iter().map(|&b| if now >= end { end } else { self.line.step_end(now, b) }).collect();
+        // At the end of the run no step starts: the bins the criteria chose there (bounded by
+        // the end tick's alignment, `TimeLine::coarsest_at`, not by any step) are not taken.
+        let starting = now < end;
+        let ends: Vec<Tick> = bins.iter().map(|&b| if starting { self.line.step_end(now, b) } else { end }).collect();
         let heat = match self.heated.take() {
             Some((pairs, slots)) => deliver(&pairs, &slots, &mut self.p, &self.line, now, (active, bins, &ends)),
             None => Delivered::nothing(active.len()),
@@ -548,9 +551,11 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
                     let pair_floor = before_floor | add_pair_heat(&mut step.u_half, after);
                     step.t0 = now;
                     step.t1 = t1;
-                    step.bin = bins[k];
+                    if starting {
+                        step.bin = bins[k];
+                        tally.finest_bin = tally.finest_bin.max(bins[k]);
+                    }
                     fresh[i - first] = derived[i];
-                    tally.finest_bin = tally.finest_bin.max(bins[k]);
                     tally.corrections_skipped += out.correction_skipped as u64;
                     tally.floor_hits += (out.floor_hit || pair_floor) as u64;
                     if out.unphysical {
@@ -713,6 +718,32 @@ mod tests {
     use gdisph_kernel::kernels::CubicSpline;
     use gdisph_kernel::riemann::Pvrs;
     use gdisph_kernel::schemes::Gdisph;
+
+    /// The finest bin counted is the finest any particle stepped in: the end of the run, whose
+    /// tick is not a multiple of the fine steps (it was counted as bin 49–52 in Sedov 32³,
+    /// whose finest step is bin 10), starts no step and leaves the bins as they were.
+    #[test]
+    fn the_finest_bin_counted_is_the_finest_stepped_in() {
+        let config = RunConfig::default();
+        let ic = Problem::Sedov(Sedov::default())
+            .initial_conditions::<f64, 3>(8, LatticeKind::EqualMass, config.smoothing.eta)
+            .unwrap();
+        let scheme = Gdisph::new(IdealGas::new(ic.gamma).unwrap(), Pvrs);
+        let mut sim = Simulation::new(CubicSpline, scheme, ic.domain, ic.particles, ic.ids, 0.0, 0.05, config).unwrap();
+        let (mut finest, mut last) = (sim.bins().max().unwrap(), Vec::new());
+        sim.advance_to(f64::INFINITY, |s| {
+            if !s.finished() {
+                finest = finest.max(s.bins().max().unwrap());
+                last = s.bins().collect();
+            }
+        })
+        .unwrap();
+        assert!(sim.finished() && sim.counters().steps > 5, "{:?}", sim.counters());
+        assert_eq!(sim.counters().finest_bin, finest);
+        let coarsest_at_end = TimeLine::coarsest_at(sim.line().end());
+        assert!(finest < coarsest_at_end, "bin {finest}, end tick's {coarsest_at_end}");
+        assert!(sim.bins().eq(last), "the last event changed the bins");
+    }
 
     #[test]
     fn pushing_the_limiter_from_the_fine_particles_equals_everybody_pulling() {
