@@ -116,6 +116,9 @@ pub struct Simulation<T: Real, const D: usize, K, S> {
     /// The pairs the last force pass heated, with that pass's active slots, for `start_steps`
     /// to deliver (docs/equations.md §7.8); `None` when no pair heats.
     heated: Option<(Heated<T>, ActiveSlots)>,
+    /// The active slots' array between evaluations, every entry inactive
+    /// ([`ActiveSlots::release`]).
+    spare_slots: Vec<u32>,
     /// The next event's tick as the last event left the steps (`None`: not known, scan them).
     next: Option<Tick>,
     counters: Counters,
@@ -161,6 +164,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
             now: 0,
             counters: Counters { grid_builds: 1, ..Counters::default() },
             heated: None,
+            spare_slots: Vec::new(),
             next: None,
         };
         let all: Vec<u32> = (0..sim.p.len() as u32).collect();
@@ -381,7 +385,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         // neighbours' energies, which a prediction does not follow (a hot neighbour arriving),
         // so their sums are recomputed (`refresh_pass`) before the active particles' forces.
         let refresh = self.scheme.weight() == Weight::InternalEnergy && !self.config.global_dt;
-        let slots = ActiveSlots::new(self.p.len(), active);
+        let slots = ActiveSlots::new_in(core::mem::take(&mut self.spare_slots), self.p.len(), active);
         let halo = density_pass(
             &self.kernel,
             &self.scheme,
@@ -409,7 +413,12 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         let clock = PairClock { line: &self.line, now: self.now };
         let (sums, heated) =
             force_pass(&self.kernel, &self.scheme, &self.neighbours, &self.p, &self.supports, active, &slots, clock)?;
-        self.heated = (!heated.is_empty()).then_some((heated, slots));
+        if heated.is_empty() {
+            self.heated = None;
+            self.spare_slots = slots.release(active);
+        } else {
+            self.heated = Some((heated, slots));
+        }
         self.counters.seconds_force += middle.elapsed().as_secs_f64();
         self.counters.steps += 1;
         self.counters.particle_updates += active.len() as u64;
@@ -516,7 +525,11 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         let starting = now < end;
         let ends: Vec<Tick> = bins.iter().map(|&b| if starting { self.line.step_end(now, b) } else { end }).collect();
         let heat = match self.heated.take() {
-            Some((pairs, slots)) => deliver(&pairs, &slots, &mut self.p, &self.line, now, (active, bins, &ends)),
+            Some((pairs, slots)) => {
+                let heat = deliver(&pairs, &slots, &mut self.p, &self.line, now, (active, bins, &ends));
+                self.spare_slots = slots.release(active);
+                heat
+            }
             None => Delivered::nothing(active.len()),
         };
         self.counters.cooling_floor_hits += heat.floor_hits;

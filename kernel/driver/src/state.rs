@@ -189,9 +189,9 @@ pub fn active_chunk_starts(active: &[u32], chunk: usize) -> Vec<usize> {
     core::iter::once(0).chain(active.chunks(chunk.max(1)).skip(1).map(|c| c[0] as usize)).collect()
 }
 
-/// Where each particle stands in the list of the active ones (`None` when inactive): built once
-/// per evaluation, it tells the density pass which partners are inactive and the force pass
-/// where to send an active partner's share.
+/// Where each particle stands in the list of the active ones (`None` when inactive): filled
+/// once per evaluation, in an array reused from event to event, it tells the density pass
+/// which partners are inactive and the force pass where to send an active partner's share.
 #[derive(Clone, Debug)]
 pub struct ActiveSlots(Vec<u32>);
 
@@ -200,11 +200,33 @@ impl ActiveSlots {
 
     /// The slots of the `n` particles with `active` (indices, each at most once) active.
     pub fn new(n: usize, active: &[u32]) -> Self {
-        let mut slots = vec![Self::INACTIVE; n];
+        Self::new_in(Vec::new(), n, active)
+    }
+
+    /// [`new`](Self::new) written into `spare`, the array an earlier evaluation gave back by
+    /// [`release`](Self::release) (every entry inactive), so that an event of a few active
+    /// particles costs O(active) here instead of filling N entries; any other array is
+    /// refilled.
+    pub fn new_in(spare: Vec<u32>, n: usize, active: &[u32]) -> Self {
+        let mut slots = spare;
+        if slots.len() != n {
+            slots.clear();
+            slots.resize(n, Self::INACTIVE);
+        }
+        debug_assert!(slots.iter().all(|&s| s == Self::INACTIVE), "a spare array with active entries");
         for (k, &i) in active.iter().enumerate() {
             slots[i as usize] = k as u32;
         }
         Self(slots)
+    }
+
+    /// The array with every entry inactive again, for the next [`new_in`](Self::new_in);
+    /// `active` the list these slots were made from (O(active)).
+    pub fn release(mut self, active: &[u32]) -> Vec<u32> {
+        for &i in active {
+            self.0[i as usize] = Self::INACTIVE;
+        }
+        self.0
     }
 
     /// Particle j's position in the active list, if it is active.
@@ -224,6 +246,22 @@ impl ActiveSlots {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn slots_made_in_a_released_array_equal_fresh_ones() {
+        let n = 50;
+        let mut spare = Vec::new();
+        for active in [vec![3u32, 7, 8, 49], vec![0, 7], vec![], (0..50).collect(), vec![12]] {
+            let fresh = ActiveSlots::new(n, &active);
+            let reused = ActiveSlots::new_in(spare, n, &active);
+            assert_eq!(reused.0, fresh.0);
+            assert!((0..n).all(|j| reused.is_active(j) == active.contains(&(j as u32))));
+            spare = reused.release(&active);
+            assert!(spare.iter().all(|&s| s == ActiveSlots::INACTIVE), "released with active entries");
+        }
+        // An array of another length is refilled.
+        assert_eq!(ActiveSlots::new_in(vec![0; 3], n, &[1]).0, ActiveSlots::new(n, &[1]).0);
+    }
 
     #[test]
     fn each_item_has_one_owner_whose_range_holds_it() {
