@@ -113,12 +113,11 @@ pub struct Simulation<T: Real, const D: usize, K, S> {
     line: TimeLine,
     /// The last event.
     now: Tick,
-    /// The pairs the last force pass heated, with that pass's active slots, for `start_steps`
-    /// to deliver (docs/equations.md §7.8); `None` when no pair heats.
-    heated: Option<(Heated<T>, ActiveSlots)>,
-    /// The active slots' array between evaluations, every entry inactive
-    /// ([`ActiveSlots::release`]).
-    spare_slots: Vec<u32>,
+    /// The pairs the last force pass heated, for `start_steps` to deliver (docs/equations.md
+    /// §7.8); `None` when no pair heats.
+    heated: Option<Heated<T>>,
+    /// The last evaluation's active slots (assigned afresh by each), for the delivery.
+    slots: ActiveSlots,
     /// The next event's tick as the last event left the steps (`None`: not known, scan them).
     next: Option<Tick>,
     counters: Counters,
@@ -164,7 +163,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
             now: 0,
             counters: Counters { grid_builds: 1, ..Counters::default() },
             heated: None,
-            spare_slots: Vec::new(),
+            slots: ActiveSlots::default(),
             next: None,
         };
         let all: Vec<u32> = (0..sim.p.len() as u32).collect();
@@ -385,7 +384,8 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         // neighbours' energies, which a prediction does not follow (a hot neighbour arriving),
         // so their sums are recomputed (`refresh_pass`) before the active particles' forces.
         let refresh = self.scheme.weight() == Weight::InternalEnergy && !self.config.global_dt;
-        let slots = ActiveSlots::new_in(core::mem::take(&mut self.spare_slots), self.p.len(), active);
+        self.slots.assign(self.p.len(), active);
+        let slots = &self.slots;
         let halo = density_pass(
             &self.kernel,
             &self.scheme,
@@ -393,7 +393,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
             &self.neighbours,
             &mut self.p,
             active,
-            refresh.then_some(HaloQuery { supports: &self.supports, active: &slots }),
+            refresh.then_some(HaloQuery { supports: &self.supports, active: slots }),
         )?;
         if !halo.is_empty() {
             refresh_pass(&self.kernel, &self.scheme, &self.neighbours, &mut self.p, &halo)?;
@@ -412,13 +412,8 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         self.counters.seconds_density += (middle - start).as_secs_f64();
         let clock = PairClock { line: &self.line, now: self.now };
         let (sums, heated) =
-            force_pass(&self.kernel, &self.scheme, &self.neighbours, &self.p, &self.supports, active, &slots, clock)?;
-        if heated.is_empty() {
-            self.heated = None;
-            self.spare_slots = slots.release(active);
-        } else {
-            self.heated = Some((heated, slots));
-        }
+            force_pass(&self.kernel, &self.scheme, &self.neighbours, &self.p, &self.supports, active, slots, clock)?;
+        self.heated = (!heated.is_empty()).then_some(heated);
         self.counters.seconds_force += middle.elapsed().as_secs_f64();
         self.counters.steps += 1;
         self.counters.particle_updates += active.len() as u64;
@@ -525,11 +520,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         let starting = now < end;
         let ends: Vec<Tick> = bins.iter().map(|&b| if starting { self.line.step_end(now, b) } else { end }).collect();
         let heat = match self.heated.take() {
-            Some((pairs, slots)) => {
-                let heat = deliver(&pairs, &slots, &mut self.p, &self.line, now, (active, bins, &ends));
-                self.spare_slots = slots.release(active);
-                heat
-            }
+            Some(pairs) => deliver(&pairs, &self.slots, &mut self.p, &self.line, now, (active, bins, &ends)),
             None => Delivered::nothing(active.len()),
         };
         self.counters.cooling_floor_hits += heat.floor_hits;
@@ -732,17 +723,22 @@ mod tests {
     use gdisph_kernel::riemann::Pvrs;
     use gdisph_kernel::schemes::Gdisph;
 
+    /// GDISPH on the n³ Sedov set-up to t = 0.05, with the default configuration.
+    fn sedov(n: usize) -> Simulation<f64, 3, CubicSpline, Gdisph<f64, Pvrs>> {
+        let config = RunConfig::default();
+        let ic = Problem::Sedov(Sedov::default())
+            .initial_conditions::<f64, 3>(n, LatticeKind::EqualMass, config.smoothing.eta)
+            .unwrap();
+        let scheme = Gdisph::new(IdealGas::new(ic.gamma).unwrap(), Pvrs);
+        Simulation::new(CubicSpline, scheme, ic.domain, ic.particles, ic.ids, 0.0, 0.05, config).unwrap()
+    }
+
     /// The finest bin counted is the finest any particle stepped in: the end of the run, whose
     /// tick is not a multiple of the fine steps (it was counted as bin 49–52 in Sedov 32³,
     /// whose finest step is bin 10), starts no step and leaves the bins as they were.
     #[test]
     fn the_finest_bin_counted_is_the_finest_stepped_in() {
-        let config = RunConfig::default();
-        let ic = Problem::Sedov(Sedov::default())
-            .initial_conditions::<f64, 3>(8, LatticeKind::EqualMass, config.smoothing.eta)
-            .unwrap();
-        let scheme = Gdisph::new(IdealGas::new(ic.gamma).unwrap(), Pvrs);
-        let mut sim = Simulation::new(CubicSpline, scheme, ic.domain, ic.particles, ic.ids, 0.0, 0.05, config).unwrap();
+        let mut sim = sedov(8);
         let (mut finest, mut last) = (sim.bins().max().unwrap(), Vec::new());
         sim.advance_to(f64::INFINITY, |s| {
             if !s.finished() {
@@ -760,12 +756,7 @@ mod tests {
 
     #[test]
     fn pushing_the_limiter_from_the_fine_particles_equals_everybody_pulling() {
-        let config = RunConfig::default();
-        let ic = Problem::Sedov(Sedov::default())
-            .initial_conditions::<f64, 3>(16, LatticeKind::EqualMass, config.smoothing.eta)
-            .unwrap();
-        let scheme = Gdisph::new(IdealGas::new(ic.gamma).unwrap(), Pvrs);
-        let sim = Simulation::new(CubicSpline, scheme, ic.domain, ic.particles, ic.ids, 0.0, 0.05, config).unwrap();
+        let sim = sedov(16);
         // A fine spot at the centre and a second, coarser one off it, in a coarse background.
         let centre = Vector::<f64, 3>::zero();
         let spot = Vector::<f64, 3>::new([0.25, -0.2, 0.1]);

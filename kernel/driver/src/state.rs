@@ -189,57 +189,57 @@ pub fn active_chunk_starts(active: &[u32], chunk: usize) -> Vec<usize> {
     core::iter::once(0).chain(active.chunks(chunk.max(1)).skip(1).map(|c| c[0] as usize)).collect()
 }
 
-/// Where each particle stands in the list of the active ones (`None` when inactive): filled
-/// once per evaluation, in an array reused from event to event, it tells the density pass
-/// which partners are inactive and the force pass where to send an active partner's share.
-#[derive(Clone, Debug)]
-pub struct ActiveSlots(Vec<u32>);
+/// Where each particle stands in the list of the active ones (`None` when inactive): assigned
+/// once per evaluation, it tells the density pass which partners are inactive and the force pass
+/// where to send an active partner's share. One value serves the whole run: each assignment
+/// clears the previous list's entries and sets the new list's, O(active) per event instead of
+/// filling N entries.
+#[derive(Clone, Debug, Default)]
+pub struct ActiveSlots {
+    slots: Vec<u32>,
+    /// The list the slots were assigned from.
+    active: Vec<u32>,
+}
 
 impl ActiveSlots {
     const INACTIVE: u32 = u32::MAX;
 
     /// The slots of the `n` particles with `active` (indices, each at most once) active.
     pub fn new(n: usize, active: &[u32]) -> Self {
-        Self::new_in(Vec::new(), n, active)
+        let mut slots = Self::default();
+        slots.assign(n, active);
+        slots
     }
 
-    /// [`new`](Self::new) written into `spare`, the array an earlier evaluation gave back by
-    /// [`release`](Self::release) (every entry inactive), so that an event of a few active
-    /// particles costs O(active) here instead of filling N entries; any other array is
-    /// refilled.
-    pub fn new_in(spare: Vec<u32>, n: usize, active: &[u32]) -> Self {
-        let mut slots = spare;
-        if slots.len() != n {
-            slots.clear();
-            slots.resize(n, Self::INACTIVE);
+    /// Makes these the slots of `n` particles with `active` active: the previous list's entries
+    /// are cleared first, and the array is refilled only when `n` has changed.
+    pub fn assign(&mut self, n: usize, active: &[u32]) {
+        for &i in &self.active {
+            self.slots[i as usize] = Self::INACTIVE;
         }
-        debug_assert!(slots.iter().all(|&s| s == Self::INACTIVE), "a spare array with active entries");
+        if self.slots.len() != n {
+            self.slots.clear();
+            self.slots.resize(n, Self::INACTIVE);
+        }
+        debug_assert!(self.slots.iter().all(|&s| s == Self::INACTIVE), "entries left active");
         for (k, &i) in active.iter().enumerate() {
-            slots[i as usize] = k as u32;
+            self.slots[i as usize] = k as u32;
         }
-        Self(slots)
-    }
-
-    /// The array with every entry inactive again, for the next [`new_in`](Self::new_in);
-    /// `active` the list these slots were made from (O(active)).
-    pub fn release(mut self, active: &[u32]) -> Vec<u32> {
-        for &i in active {
-            self.0[i as usize] = Self::INACTIVE;
-        }
-        self.0
+        self.active.clear();
+        self.active.extend_from_slice(active);
     }
 
     /// Particle j's position in the active list, if it is active.
     #[inline(always)]
     pub fn slot(&self, j: usize) -> Option<usize> {
-        let s = self.0[j];
+        let s = self.slots[j];
         (s != Self::INACTIVE).then_some(s as usize)
     }
 
     /// Whether particle j is active.
     #[inline(always)]
     pub fn is_active(&self, j: usize) -> bool {
-        self.0[j] != Self::INACTIVE
+        self.slots[j] != Self::INACTIVE
     }
 }
 
@@ -248,19 +248,17 @@ mod tests {
     use super::*;
 
     #[test]
-    fn slots_made_in_a_released_array_equal_fresh_ones() {
+    fn slots_assigned_over_earlier_ones_equal_fresh_ones() {
         let n = 50;
-        let mut spare = Vec::new();
+        let mut slots = ActiveSlots::default();
         for active in [vec![3u32, 7, 8, 49], vec![0, 7], vec![], (0..50).collect(), vec![12]] {
-            let fresh = ActiveSlots::new(n, &active);
-            let reused = ActiveSlots::new_in(spare, n, &active);
-            assert_eq!(reused.0, fresh.0);
-            assert!((0..n).all(|j| reused.is_active(j) == active.contains(&(j as u32))));
-            spare = reused.release(&active);
-            assert!(spare.iter().all(|&s| s == ActiveSlots::INACTIVE), "released with active entries");
+            slots.assign(n, &active);
+            assert_eq!(slots.slots, ActiveSlots::new(n, &active).slots);
+            assert!((0..n).all(|j| slots.is_active(j) == active.contains(&(j as u32))));
         }
-        // An array of another length is refilled.
-        assert_eq!(ActiveSlots::new_in(vec![0; 3], n, &[1]).0, ActiveSlots::new(n, &[1]).0);
+        // Another particle count refills the array.
+        slots.assign(3, &[1]);
+        assert_eq!(slots.slots, ActiveSlots::new(3, &[1]).slots);
     }
 
     #[test]
