@@ -554,7 +554,9 @@ mod tests {
         (0..n).map(|_| Vector::from_fn(|_| next() - 0.5)).collect()
     }
 
-    fn check<const D: usize>(periodic: bool, n: usize, width: f64, radius: f64, drift: f64) {
+    /// `spans`: whether a search 1.25 times as wide as `radius` wraps the whole box (then the
+    /// separations are minimum images, not the shifted ones).
+    fn check<const D: usize>(periodic: bool, n: usize, width: f64, radius: f64, drift: f64, spans: bool) {
         let domain = Domain { lo: Vector::splat(-0.5), size: Vector::splat(1.0), periodic: [periodic; D] };
         let x = points::<D>(n, 12345);
         let (grid, order) = CellGrid::build(&domain, &x, width);
@@ -578,6 +580,18 @@ mod tests {
             let mut from_columns = vec![(usize::MAX, Vector::zero(), -1.0)];
             grid.gather_within(&columns, sorted[i], radius, drift, &mut from_columns);
             assert_eq!(from_columns, visited, "D={D} periodic={periodic} i={i} (columns)");
+            if !spans {
+                // Each separation is the domain's scanned one, and a wider gather cut to the
+                // radius lists the same candidates in the same order: what the gradient pass
+                // relies on when it reuses the density pass's list.
+                for &(j, d, _) in &visited[1..] {
+                    assert_eq!(d, domain.scanned_separation(sorted[i], sorted[j]), "D={D} i={i} j={j}");
+                }
+                let mut wider = Vec::new();
+                grid.gather_within(&columns, sorted[i], 1.25 * radius, drift, &mut wider);
+                wider.retain(|&(_, d, _)| d.norm2() < radius * radius);
+                assert_eq!(wider, visited[1..], "D={D} periodic={periodic} i={i} (wider, cut)");
+            }
             let mut found: Vec<usize> = visited[1..].iter().map(|&(j, _, _)| j).collect();
             found.sort();
             assert_eq!(found, brute(&domain, &sorted, sorted[i], radius), "D={D} periodic={periodic} i={i}");
@@ -588,13 +602,13 @@ mod tests {
     fn finds_exactly_the_brute_force_neighbours_after_drift() {
         for periodic in [true, false] {
             for drift in [0.0, 0.01] {
-                check::<1>(periodic, 200, 0.05, 0.05, drift);
-                check::<2>(periodic, 400, 0.1, 0.1, drift);
-                check::<3>(periodic, 500, 0.2, 0.2, drift);
+                check::<1>(periodic, 200, 0.05, 0.05, drift, false);
+                check::<2>(periodic, 400, 0.1, 0.1, drift, false);
+                check::<3>(periodic, 500, 0.2, 0.2, drift, false);
                 // Fewer than three cells per direction, and radii other than the width.
-                check::<2>(periodic, 100, 0.45, 0.3, drift);
-                check::<2>(periodic, 300, 0.05, 0.13, drift);
-                check::<2>(periodic, 300, 0.05, 0.02, drift);
+                check::<2>(periodic, 100, 0.45, 0.3, drift, periodic);
+                check::<2>(periodic, 300, 0.05, 0.13, drift, false);
+                check::<2>(periodic, 300, 0.05, 0.02, drift, false);
             }
         }
     }

@@ -72,6 +72,28 @@ impl<T: Real, const D: usize> Columns<T, D> {
     }
 }
 
+/// Each active particle's neighbours j ≠ i within its solved support, in the order the
+/// neighbour scan lists them, one list after another in the order of the active particles:
+/// what [`gradient_pass`] sums over. The density pass's gather already holds them, and a second
+/// scan of the cells for the gradients was a third of the driver's neighbour search (8 % of a
+/// Sedov run). The gradients are then those of that scan bit for bit, except on a grid so
+/// coarse (about three cells across) that the density pass's wider search wraps the whole box:
+/// its candidates then come in another order, and the sums differ in the last bits.
+#[derive(Clone, Debug, Default)]
+pub struct NeighbourLists {
+    /// Where each particle's list ends in `indices`.
+    ends: Vec<usize>,
+    indices: Vec<u32>,
+}
+
+impl NeighbourLists {
+    /// The neighbours of the k-th active particle.
+    pub fn of(&self, k: usize) -> &[u32] {
+        let start = if k == 0 { 0 } else { self.ends[k - 1] };
+        &self.indices[start..self.ends[k]]
+    }
+}
+
 /// What [`density_pass`] should collect besides h and the sums: the inactive pair partners of
 /// the active particles, for [`refresh_pass`].
 #[derive(Clone, Copy)]
@@ -87,7 +109,9 @@ pub struct HaloQuery<'a, T> {
 /// returns the inactive particles j that pair with an active i (|r_ij| < max(H_i, H_j), H_i
 /// the solved support), sorted: the walk the h solve makes anyway serves the halo too (its
 /// gather radius then covers the small-support threshold, and the few larger supports are
-/// looked up in their own grid).
+/// looked up in their own grid). With `lists`, also returns the active particles'
+/// [`NeighbourLists`] for the gradient pass.
+#[allow(clippy::too_many_arguments)]
 pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
     kernel: &K,
     scheme: &S,
@@ -96,11 +120,13 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
     p: &mut Particles<T, D>,
     active: &[u32],
     halo: Option<HaloQuery<'_, T>>,
-) -> Result<Vec<u32>, DriverError> {
+    lists: bool,
+) -> Result<(Vec<u32>, Option<NeighbourLists>), DriverError> {
     let limit = T::lit(0.5 * 0.999_999) * neighbours.domain().smallest_periodic_size();
     let weight = scheme.weight();
-    // Per piece of active particles: (h, derived) of each in order, and their halo partners.
-    type Piece<T> = (Vec<(T, Derived<T>)>, Vec<u32>);
+    // Per piece of active particles: (h, derived) of each in order, their halo partners, and
+    // their neighbour lists (one after another) with each one's length.
+    type Piece<T> = (Vec<(T, Derived<T>)>, Vec<u32>, (Vec<u32>, Vec<usize>));
     let results: Vec<Result<Piece<T>, DriverError>> = {
         let (work, positions, ids) = (&p.work, &p.positions, &p.ids);
         let inactive = |q: &HaloQuery<'_, T>, j: usize| !q.active.is_active(j);
@@ -109,7 +135,7 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
             .map_init(
                 || (Vec::new(), Columns::default()),
                 |(candidates, columns): &mut Buffers<T, D>, piece| {
-                    let mut out: Piece<T> = (Vec::with_capacity(piece.len()), Vec::new());
+                    let mut out: Piece<T> = (Vec::with_capacity(piece.len()), Vec::new(), Default::default());
                     for &i in piece {
                         let i = i as usize;
                         let pi = &work[i];
@@ -167,6 +193,25 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
                             .finish_density(&me, &sum)
                             .map_err(|source| DriverError::Scheme { id: ids[i], source })?;
                         out.0.push((h, d));
+                        if lists {
+                            let support = kernel.support_radius(h);
+                            if support > reach {
+                                // The solve converged a hair beyond the gathered radius.
+                                candidates.clear();
+                                neighbours.gather_into(positions, i, support, candidates);
+                            }
+                            // As a scan within the support keeps them (|r|² < H², r_ij as
+                            // gathered), in the scan's order: cutting a wider gather keeps both.
+                            let (indices, lengths) = &mut out.2;
+                            let before = indices.len();
+                            indices.extend(
+                                candidates
+                                    .iter()
+                                    .filter(|&&(j, d, _)| j != i && d.norm2() < support * support)
+                                    .map(|&(j, _, _)| j as u32),
+                            );
+                            lengths.push(indices.len() - before);
+                        }
                     }
                     // Neighbouring active particles share most partners: sets, not lists, go on.
                     out.1.sort_unstable();
@@ -177,42 +222,57 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
             .collect()
     };
     let mut halo_set = Vec::new();
+    let mut neighbour_lists =
+        lists.then(|| NeighbourLists { ends: Vec::with_capacity(active.len()), indices: Vec::new() });
     let mut solved = active.iter();
     for r in results {
-        let (piece, partners) = r?;
+        let (piece, partners, (indices, lengths)) = r?;
         for ((h, d), &i) in piece.into_iter().zip(&mut solved) {
             p.work[i as usize].h = h;
             p.derived[i as usize] = d;
         }
         halo_set.extend(partners);
+        if let Some(l) = &mut neighbour_lists {
+            let mut end = l.indices.len();
+            for n in lengths {
+                end += n;
+                l.ends.push(end);
+            }
+            l.indices.extend(indices);
+        }
     }
     halo_set.par_sort_unstable();
     halo_set.dedup();
-    Ok(halo_set)
+    Ok((halo_set, neighbour_lists))
 }
 
 /// The gradients ∇ρ, ∇P, ∇v of every particle in `active`, from its neighbours' current
-/// (fresh or predicted) values (docs/equations.md §4.10).
+/// (fresh or predicted) values (docs/equations.md §4.10), over the density pass's `lists`
+/// (the separations redone as the scan formed them: [`Domain::scanned_separation`]).
+///
+/// [`Domain::scanned_separation`]: crate::domain::Domain::scanned_separation
 pub fn gradient_pass<T: Real, const D: usize, K: Kernel<T, D>>(
     kernel: &K,
     neighbours: &Neighbours<T, D>,
     p: &mut Particles<T, D>,
     active: &[u32],
+    lists: &NeighbourLists,
 ) {
+    let domain = neighbours.domain();
     let gradients: Vec<Gradients<T, D>> = {
         let (work, derived, positions) = (&p.work, &p.derived, &p.positions);
         active
             .par_iter()
-            .map_init(Vec::new, |candidates, &i| {
+            .enumerate()
+            .map(|(k, &i)| {
                 let i = i as usize;
                 let pi = &work[i];
                 let mut g = GradientSum::default();
-                candidates.clear();
-                neighbours.gather_into(positions, i, kernel.support_radius(pi.h), candidates);
-                for &(j, d, r) in candidates.iter() {
-                    if j != i {
-                        g.add_neighbour(kernel, (pi, &derived[i]), (&work[j], &derived[j]), &Pair { r_ij: d, r });
-                    }
+                for &j in lists.of(k) {
+                    let j = j as usize;
+                    let d = domain.scanned_separation(positions[i], positions[j]);
+                    let pair = Pair { r_ij: d, r: d.norm2().sqrt() };
+                    g.add_neighbour(kernel, (pi, &derived[i]), (&work[j], &derived[j]), &pair);
                 }
                 g.finish()
             })

@@ -42,6 +42,28 @@ impl<T: Real, const D: usize> Domain<T, D> {
         d
     }
 
+    /// x_i − x_j as the neighbour scan forms it when its search does not wrap the whole box:
+    /// along a periodic direction where the two are more than half a box apart, x_i is first
+    /// moved one box towards x_j's image and x_j then subtracted (one rounding, where
+    /// [`minimum_image`](Self::minimum_image) of x_i − x_j takes two), so that a pass can redo
+    /// a listed neighbour's separation bit for bit instead of scanning the cells again.
+    #[inline(always)]
+    pub fn scanned_separation(&self, x_i: Vector<T, D>, x_j: Vector<T, D>) -> Vector<T, D> {
+        Vector::from_fn(|k| {
+            let mut x = x_i[k];
+            if self.periodic[k] {
+                let (l, d) = (self.size[k], x_i[k] - x_j[k]);
+                let half = l * T::lit(0.5);
+                if d > half {
+                    x -= l;
+                } else if d < -half {
+                    x += l;
+                }
+            }
+            x - x_j[k]
+        })
+    }
+
     /// `x` wrapped into the box along the periodic directions.
     #[inline(always)]
     pub fn wrap(&self, mut x: Vector<T, D>) -> Vector<T, D> {

@@ -386,7 +386,8 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         let refresh = self.scheme.weight() == Weight::InternalEnergy && !self.config.global_dt;
         self.slots.assign(self.p.len(), active);
         let slots = &self.slots;
-        let halo = density_pass(
+        let gradients = self.scheme.needs_gradients();
+        let (halo, lists) = density_pass(
             &self.kernel,
             &self.scheme,
             &self.config.smoothing,
@@ -394,6 +395,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
             &mut self.p,
             active,
             refresh.then_some(HaloQuery { supports: &self.supports, active: slots }),
+            gradients,
         )?;
         if !halo.is_empty() {
             refresh_pass(&self.kernel, &self.scheme, &self.neighbours, &mut self.p, &halo)?;
@@ -405,8 +407,8 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         }
         // Solved supports may have outgrown the cells.
         self.neighbours.resupport(&self.p.positions, &self.supports, active);
-        if self.scheme.needs_gradients() {
-            gradient_pass(&self.kernel, &self.neighbours, &mut self.p, active);
+        if let Some(lists) = lists {
+            gradient_pass(&self.kernel, &self.neighbours, &mut self.p, active, &lists);
         }
         let middle = Instant::now();
         self.counters.seconds_density += (middle - start).as_secs_f64();
@@ -721,15 +723,20 @@ mod tests {
     use crate::problems::{LatticeKind, Problem, Sedov};
     use gdisph_kernel::kernels::CubicSpline;
     use gdisph_kernel::riemann::Pvrs;
-    use gdisph_kernel::schemes::Gdisph;
+    use gdisph_kernel::schemes::{Gdisph, Reconstruction};
 
-    /// GDISPH on the n³ Sedov set-up to t = 0.05, with the default configuration.
+    /// First-order GDISPH on the n³ Sedov set-up to t = 0.05, with the default configuration.
     fn sedov(n: usize) -> Simulation<f64, 3, CubicSpline, Gdisph<f64, Pvrs>> {
+        sedov_with(n, Reconstruction::FirstOrder)
+    }
+
+    /// [`sedov`] with the Riemann states of `reconstruction`.
+    fn sedov_with(n: usize, reconstruction: Reconstruction) -> Simulation<f64, 3, CubicSpline, Gdisph<f64, Pvrs>> {
         let config = RunConfig::default();
         let ic = Problem::Sedov(Sedov::default())
             .initial_conditions::<f64, 3>(n, LatticeKind::EqualMass, config.smoothing.eta)
             .unwrap();
-        let scheme = Gdisph::new(IdealGas::new(ic.gamma).unwrap(), Pvrs);
+        let scheme = Gdisph { reconstruction, ..Gdisph::new(IdealGas::new(ic.gamma).unwrap(), Pvrs) };
         Simulation::new(CubicSpline, scheme, ic.domain, ic.particles, ic.ids, 0.0, 0.05, config).unwrap()
     }
 
@@ -752,6 +759,41 @@ mod tests {
         let coarsest_at_end = TimeLine::coarsest_at(sim.line().end());
         assert!(finest < coarsest_at_end, "bin {finest}, end tick's {coarsest_at_end}");
         assert!(sim.bins().eq(last), "the last event changed the bins");
+    }
+
+    /// The gradient pass sums over the density pass's neighbour lists: its gradients are, bit
+    /// for bit, those of a scan of the cells within each particle's support, as it made them
+    /// before (with the particles drifted off their lattice, and pairs across the periodic
+    /// faces).
+    #[test]
+    fn the_gradients_over_the_density_lists_equal_a_fresh_scan_s() {
+        use gdisph_kernel::kernels::Kernel;
+        use gdisph_kernel::schemes::{GradientSum, Pair};
+        let mut sim = sedov_with(12, Reconstruction::SecondOrder { reach: Reconstruction::DEFAULT_REACH });
+        sim.advance_to(0.03, |_| {}).unwrap();
+        assert!(sim.counters().steps > 3, "{:?}", sim.counters());
+        let everybody: Vec<u32> = (0..sim.len() as u32).collect();
+        sim.evaluate(&everybody).unwrap();
+        let p = &sim.p;
+        let mut candidates = Vec::new();
+        let mut across = 0;
+        for i in 0..p.len() {
+            candidates.clear();
+            let support = Kernel::<f64, 3>::support_radius(&sim.kernel, p.work[i].h);
+            sim.neighbours.gather_into(&p.positions, i, support, &mut candidates);
+            let mut g = GradientSum::<f64, 3>::default();
+            for &(j, d, r) in candidates.iter().filter(|c| c.0 != i) {
+                across += usize::from((0..3).any(|k| (p.positions[i][k] - p.positions[j][k]).abs() > 0.5));
+                g.add_neighbour(
+                    &sim.kernel,
+                    (&p.work[i], &p.derived[i]),
+                    (&p.work[j], &p.derived[j]),
+                    &Pair { r_ij: d, r },
+                );
+            }
+            assert_eq!(format!("{:?}", g.finish()), format!("{:?}", p.gradients[i]), "particle {i}");
+        }
+        assert!(across > 1000, "{across} pairs across a periodic face");
     }
 
     #[test]
