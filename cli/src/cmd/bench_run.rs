@@ -12,7 +12,12 @@
 //! per step keeps it flat).
 //!
 //! The machines are shared and noisy: `--repeat K` runs every configuration K times, in turn
-//! (so that a change of load hits them all alike), and keeps each one's fastest run.
+//! (so that a change of load hits them all alike), and keeps each one's fastest run. A ratio is
+//! best measured in one go: `--side-by-side` runs each size's f32 and f64 one-thread runs at the
+//! same time, one per core, so that the host's load, which on a shared machine changes within a
+//! minute, slows both alike; their f64/f32 column is then the median over the K rounds of each
+//! round's own ratio (and their peak memory, which one allocator counts for both, is not
+//! reported).
 
 use crate::cmd::run::summary_line;
 use crate::{CliError, args};
@@ -53,6 +58,11 @@ pub struct BenchRunArgs {
     /// Runs of each configuration, taken in turn; the fastest is reported.
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..), default_value_t = 1)]
     pub repeat: u32,
+    /// Run each size's f32 and f64 one-thread runs at the same time, one per core: their
+    /// f64/f32 ratio is then the median of the rounds' own ratios (needs `--precision f32,f64`,
+    /// 1 in `--threads` and two cores).
+    #[arg(long)]
+    pub side_by_side: bool,
     /// Print one JSON array instead of a table.
     #[arg(long)]
     pub json: bool,
@@ -77,8 +87,13 @@ struct Row {
     energy_error: f64,
     /// wall(1 thread)/wall, same size and precision.
     speed_up: Option<f64>,
-    /// wall(f64)/wall(f32), same size and threads (on the f32 row).
+    /// wall(f64)/wall(f32), same size and threads (on the f32 row); with `--side-by-side`, on
+    /// one thread, the median of `side_by_side_ratios`.
     f32_speed_ratio: Option<f64>,
+    /// With `--side-by-side`, on the 1-thread f32 row: each round's wall(f64)/wall(f32) of the
+    /// two runs made at once.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    side_by_side_ratios: Vec<f64>,
     /// ns/update over the smallest size's, same precision and threads.
     cost_per_update_ratio: Option<f64>,
 }
@@ -100,27 +115,66 @@ pub fn run(a: &BenchRunArgs, out: &mut dyn Write) -> Result<(), CliError> {
         .iter()
         .flat_map(|&n| a.precision.iter().flat_map(move |&p| a.threads.iter().map(move |&t| (n, p, t))))
         .collect();
+    // The index of each 1-thread f32 configuration's f64 partner, run at the same time.
+    let partner: Vec<Option<usize>> = configs
+        .iter()
+        .map(|&(n, precision, threads)| {
+            (a.side_by_side && threads == 1 && precision == args::Precision::F32)
+                .then(|| configs.iter().position(|&c| c == (n, args::Precision::F64, 1)))
+                .flatten()
+        })
+        .collect();
+    if a.side_by_side && partner.iter().all(Option::is_none) {
+        return Err(CliError::input("--side-by-side needs --precision f32,f64 and 1 among --threads"));
+    }
+    let spec_of = |(n, precision, threads): (usize, args::Precision, usize)| {
+        let mut spec = RunSpec::new(Problem::Sedov(Sedov::default()), scheme, 3, n);
+        spec.kernel = kernel;
+        spec.precision = precision;
+        spec.t_end = a.t_end;
+        spec.threads = Some(threads);
+        spec.config.global_dt = a.global_dt;
+        spec
+    };
+    let run_one = |spec: &RunSpec| run_problem(spec, |_| Ok(()), |_| {}).map_err(crate::cmd::run::run_error);
     let mut best: Vec<Option<(gdisph_driver::run::Summary, Option<usize>)>> = configs.iter().map(|_| None).collect();
+    let mut ratios: Vec<Vec<f64>> = configs.iter().map(|_| Vec::new()).collect();
     for _ in 0..a.repeat {
-        for (&(n, precision, threads), best) in configs.iter().zip(&mut best) {
-            let mut spec = RunSpec::new(Problem::Sedov(Sedov::default()), scheme, 3, n);
-            spec.kernel = kernel;
-            spec.precision = precision;
-            spec.t_end = a.t_end;
-            spec.threads = Some(threads);
-            spec.config.global_dt = a.global_dt;
-            let (summary, peak) = memory::measure(|| run_problem(&spec, |_| Ok(()), |_| {}));
-            let summary = summary.map_err(crate::cmd::run::run_error)?;
-            if !a.json {
-                writeln!(out, "{}", summary_line(&spec, &summary))?;
+        for (k, &config) in configs.iter().enumerate() {
+            if partner.contains(&Some(k)) {
+                // Run with its f32 partner.
+                continue;
             }
-            if best.as_ref().is_none_or(|(b, _)| summary.wall_seconds < b.wall_seconds) {
-                *best = Some((summary, peak));
+            let spec = spec_of(config);
+            let mut done = match partner[k] {
+                None => {
+                    let (summary, peak) = memory::measure(|| run_one(&spec));
+                    vec![(k, spec, summary?, peak)]
+                }
+                Some(other) => {
+                    let other_spec = spec_of(configs[other]);
+                    let (mine, theirs) = std::thread::scope(|s| {
+                        let theirs = s.spawn(|| run_one(&other_spec));
+                        let mine = run_one(&spec);
+                        (mine, theirs.join().expect("a bench run does not panic"))
+                    });
+                    let (mine, theirs) = (mine?, theirs?);
+                    ratios[k].push(theirs.wall_seconds / mine.wall_seconds);
+                    vec![(k, spec, mine, None), (other, other_spec, theirs, None)]
+                }
+            };
+            for (k, spec, summary, peak) in done.drain(..) {
+                if !a.json {
+                    writeln!(out, "{}", summary_line(&spec, &summary))?;
+                }
+                if best[k].as_ref().is_none_or(|(b, _)| summary.wall_seconds < b.wall_seconds) {
+                    best[k] = Some((summary, peak));
+                }
             }
         }
     }
     let mut rows = Vec::new();
-    for (&(n, precision, threads), best) in configs.iter().zip(best) {
+    for ((&(n, precision, threads), best), side_by_side_ratios) in configs.iter().zip(best).zip(ratios) {
         let (summary, peak) = best.expect("every configuration ran at least once");
         let c = summary.counters;
         rows.push(Row {
@@ -141,6 +195,7 @@ pub fn run(a: &BenchRunArgs, out: &mut dyn Write) -> Result<(), CliError> {
             energy_error: summary.energy_error,
             speed_up: None,
             f32_speed_ratio: None,
+            side_by_side_ratios,
             cost_per_update_ratio: None,
         });
     }
@@ -171,7 +226,10 @@ pub fn run(a: &BenchRunArgs, out: &mut dyn Write) -> Result<(), CliError> {
                 r.seconds_other,
                 r.peak_bytes_per_particle.map_or("n/a".into(), |b| format!("{b:.0}")),
                 ratio(r.speed_up),
-                ratio(r.f32_speed_ratio),
+                match r.side_by_side_ratios.len() {
+                    0 => ratio(r.f32_speed_ratio),
+                    k => format!("{} (side by side, median of {k})", ratio(r.f32_speed_ratio)),
+                },
                 ratio(r.cost_per_update_ratio),
             )?;
         }
@@ -180,8 +238,9 @@ pub fn run(a: &BenchRunArgs, out: &mut dyn Write) -> Result<(), CliError> {
 }
 
 /// The ratios between rows: each row against the 1-thread row of its size and precision, the
-/// f32 row against the f64 row of its size and threads, and each row's cost per update against
-/// the smallest size's of its precision and threads (where those rows exist).
+/// f32 row against the f64 row of its size and threads (the median of its side-by-side rounds'
+/// ratios where it has them), and each row's cost per update against the smallest size's of its
+/// precision and threads (where those rows exist).
 fn fill_ratios(rows: &mut [Row]) {
     let find = |rows: &[Row], n: usize, precision: &str, threads: usize| {
         rows.iter()
@@ -196,10 +255,14 @@ fn fill_ratios(rows: &mut [Row]) {
                 .then(|| find(rows, r.n, &r.precision, 1))
                 .flatten()
                 .map(|(one, _)| one / r.wall_seconds);
-            let f32_speed_ratio = (r.precision == "f32")
-                .then(|| find(rows, r.n, "f64", r.threads))
-                .flatten()
-                .map(|(f64_wall, _)| f64_wall / r.wall_seconds);
+            let f32_speed_ratio = if r.side_by_side_ratios.is_empty() {
+                (r.precision == "f32")
+                    .then(|| find(rows, r.n, "f64", r.threads))
+                    .flatten()
+                    .map(|(f64_wall, _)| f64_wall / r.wall_seconds)
+            } else {
+                Some(median(&r.side_by_side_ratios))
+            };
             let cost = smallest
                 .filter(|&n0| n0 != r.n)
                 .and_then(|n0| find(rows, n0, &r.precision, r.threads))
@@ -212,6 +275,14 @@ fn fill_ratios(rows: &mut [Row]) {
         r.f32_speed_ratio = f32_speed_ratio;
         r.cost_per_update_ratio = cost;
     }
+}
+
+/// The median of a non-empty list (the mean of the middle two for an even count).
+fn median(values: &[f64]) -> f64 {
+    let mut v = values.to_vec();
+    v.sort_by(f64::total_cmp);
+    let m = v.len() / 2;
+    if v.len() % 2 == 1 { v[m] } else { 0.5 * (v[m - 1] + v[m]) }
 }
 
 #[cfg(test)]
@@ -237,6 +308,7 @@ mod tests {
             energy_error: 0.0,
             speed_up: None,
             f32_speed_ratio: None,
+            side_by_side_ratios: Vec::new(),
             cost_per_update_ratio: None,
         }
     }
@@ -275,5 +347,17 @@ mod tests {
                 r.cost_per_update_ratio
             );
         }
+    }
+
+    #[test]
+    fn a_side_by_side_ratio_is_the_median_of_its_rounds_not_that_of_the_fastest_runs() {
+        let mut rows = vec![row(32, "f32", 1, 5.0, 100), row(32, "f64", 1, 5.5, 100), row(32, "f32", 2, 3.0, 100)];
+        // The fastest runs, 5.0 s and 5.5 s, came from different rounds and would say 1.1.
+        rows[0].side_by_side_ratios = vec![1.3, 1.1, 1.25];
+        fill_ratios(&mut rows);
+        approx::assert_relative_eq!(rows[0].f32_speed_ratio.expect("a ratio"), 1.25, max_relative = 1e-12);
+        // No f64 row on 2 threads: no ratio, side by side or not.
+        assert_eq!(rows[2].f32_speed_ratio, None);
+        approx::assert_relative_eq!(median(&[1.4, 1.0, 1.2, 1.1]), 1.15, max_relative = 1e-12);
     }
 }
