@@ -81,16 +81,18 @@ impl<T: Real, const D: usize> Columns<T, D> {
 /// its candidates then come in another order, and the sums differ in the last bits.
 #[derive(Clone, Debug, Default)]
 pub struct NeighbourLists {
-    /// Where each particle's list ends in `indices`.
-    ends: Vec<usize>,
-    indices: Vec<u32>,
+    /// Per piece of [`PIECE`] active particles, as the pass's tasks made them (not copied into
+    /// one list on one thread): the lists one after another, and where each ends.
+    pieces: Vec<(Vec<u32>, Vec<usize>)>,
 }
 
 impl NeighbourLists {
     /// The neighbours of the k-th active particle.
     pub fn of(&self, k: usize) -> &[u32] {
-        let start = if k == 0 { 0 } else { self.ends[k - 1] };
-        &self.indices[start..self.ends[k]]
+        let (indices, ends) = &self.pieces[k / PIECE];
+        let l = k % PIECE;
+        let start = if l == 0 { 0 } else { ends[l - 1] };
+        &indices[start..ends[l]]
     }
 }
 
@@ -125,7 +127,7 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
     let limit = T::lit(0.5 * 0.999_999) * neighbours.domain().smallest_periodic_size();
     let weight = scheme.weight();
     // Per piece of active particles: (h, derived) of each in order, their halo partners, and
-    // their neighbour lists (one after another) with each one's length.
+    // their neighbour lists (one after another) with where each ends.
     type Piece<T> = (Vec<(T, Derived<T>)>, Vec<u32>, (Vec<u32>, Vec<usize>));
     let results: Vec<Result<Piece<T>, DriverError>> = {
         let (work, positions, ids) = (&p.work, &p.positions, &p.ids);
@@ -202,15 +204,14 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
                             }
                             // As a scan within the support keeps them (|r|² < H², r_ij as
                             // gathered), in the scan's order: cutting a wider gather keeps both.
-                            let (indices, lengths) = &mut out.2;
-                            let before = indices.len();
+                            let (indices, ends) = &mut out.2;
                             indices.extend(
                                 candidates
                                     .iter()
                                     .filter(|&&(j, d, _)| j != i && d.norm2() < support * support)
                                     .map(|&(j, _, _)| j as u32),
                             );
-                            lengths.push(indices.len() - before);
+                            ends.push(indices.len());
                         }
                     }
                     // Neighbouring active particles share most partners: sets, not lists, go on.
@@ -222,23 +223,17 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
             .collect()
     };
     let mut halo_set = Vec::new();
-    let mut neighbour_lists =
-        lists.then(|| NeighbourLists { ends: Vec::with_capacity(active.len()), indices: Vec::new() });
+    let mut neighbour_lists = lists.then(|| NeighbourLists { pieces: Vec::with_capacity(results.len()) });
     let mut solved = active.iter();
     for r in results {
-        let (piece, partners, (indices, lengths)) = r?;
+        let (piece, partners, piece_lists) = r?;
         for ((h, d), &i) in piece.into_iter().zip(&mut solved) {
             p.work[i as usize].h = h;
             p.derived[i as usize] = d;
         }
         halo_set.extend(partners);
         if let Some(l) = &mut neighbour_lists {
-            let mut end = l.indices.len();
-            for n in lengths {
-                end += n;
-                l.ends.push(end);
-            }
-            l.indices.extend(indices);
+            l.pieces.push(piece_lists);
         }
     }
     halo_set.par_sort_unstable();
