@@ -146,7 +146,7 @@ pub fn run(a: &BenchRunArgs, out: &mut dyn Write) -> Result<(), CliError> {
                 continue;
             }
             let spec = spec_of(config);
-            let mut done = match partner[k] {
+            let done = match partner[k] {
                 None => {
                     let (summary, peak) = memory::measure(|| run_one(&spec));
                     vec![(k, spec, summary?, peak)]
@@ -163,7 +163,7 @@ pub fn run(a: &BenchRunArgs, out: &mut dyn Write) -> Result<(), CliError> {
                     vec![(k, spec, mine, None), (other, other_spec, theirs, None)]
                 }
             };
-            for (k, spec, summary, peak) in done.drain(..) {
+            for (k, spec, summary, peak) in done {
                 if !a.json {
                     writeln!(out, "{}", summary_line(&spec, &summary))?;
                 }
