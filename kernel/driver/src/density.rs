@@ -5,7 +5,7 @@
 use crate::error::DriverError;
 use crate::neighbours::Neighbours;
 use crate::smoothing::{SmoothingLength, Solved};
-use crate::state::{ActiveSlots, Particles};
+use crate::state::{ActiveSlots, Particles, take_exact};
 use gdisph_kernel::kernels::Kernel;
 use gdisph_kernel::schemes::{
     DensitySum, Derived, GradientSum, Gradients, NeighbourColumns, Pair, Particle, Scheme, Weight,
@@ -72,27 +72,49 @@ impl<T: Real, const D: usize> Columns<T, D> {
     }
 }
 
-/// Each active particle's neighbours j ≠ i within its solved support, in the order the
-/// neighbour scan lists them, one list after another in the order of the active particles:
-/// what [`gradient_pass`] sums over. The density pass's gather already holds them, and a second
-/// scan of the cells for the gradients was a third of the driver's neighbour search (8 % of a
-/// Sedov run). The gradients are then those of that scan bit for bit, except on a grid so
-/// coarse (about three cells across) that the density pass's wider search wraps the whole box:
-/// its candidates then come in another order, and the sums differ in the last bits.
+/// Each active particle's neighbours j ≠ i, in the order the neighbour scan lists them, one
+/// list after another in the order of the active particles: within its solved support H_i
+/// (what [`gradient_pass`] sums over, [`within_support`](Self::within_support)) and, when the
+/// density pass gathered the halo, within max(H_i, w) (w the cells' width, the largest support
+/// a scan tests on the partner's side): every small partner j of a force pair, |r_ij| <
+/// max(H_i, H_j) ([`pair_candidates`](Self::pair_candidates)). The density pass's gather
+/// already holds them, and the gradient and force passes' own scans of the cells were a third
+/// and a quarter of the driver's neighbour search. Their sums are then those of the scans bit
+/// for bit, except on a grid so coarse (about three cells across) that the density pass's
+/// wider search wraps the whole box: its candidates then come in another order, and the sums
+/// differ in the last bits.
 #[derive(Clone, Debug, Default)]
 pub struct NeighbourLists {
     /// Per piece of [`PIECE`] active particles, as the pass's tasks made them (not copied into
-    /// one list on one thread): the lists one after another, and where each ends.
+    /// one list on one thread): the lists one after another, and where each ends. An entry is
+    /// j, with [`WITHIN_SUPPORT`] set when |r_ij| < H_i.
     pieces: Vec<(Vec<u32>, Vec<usize>)>,
+    /// Whether the lists reach max(H_i, w), so that they hold every small pair partner.
+    pairs: bool,
 }
 
+/// The bit of a [`NeighbourLists`] entry that marks a neighbour within the particle's own
+/// support (indices stay below it: [`MAX_PARTICLES`](crate::problems::MAX_PARTICLES)).
+const WITHIN_SUPPORT: u32 = 1 << 31;
+
 impl NeighbourLists {
-    /// The neighbours of the k-th active particle.
-    pub fn of(&self, k: usize) -> &[u32] {
+    /// The entries of the k-th active particle.
+    fn of(&self, k: usize) -> &[u32] {
         let (indices, ends) = &self.pieces[k / PIECE];
         let l = k % PIECE;
         let start = if l == 0 { 0 } else { ends[l - 1] };
         &indices[start..ends[l]]
+    }
+
+    /// The k-th active particle's neighbours within its support, in the scan's order.
+    pub fn within_support(&self, k: usize) -> impl Iterator<Item = usize> + '_ {
+        self.of(k).iter().filter(|&&e| e & WITHIN_SUPPORT != 0).map(|&e| (e & !WITHIN_SUPPORT) as usize)
+    }
+
+    /// The k-th active particle's candidate small pair partners (a superset, in the scan's
+    /// order, of those with |r_ij| < max(H_i, H_j) and H_j ≤ w), if the lists reach that far.
+    pub fn pair_candidates(&self, k: usize) -> Option<impl Iterator<Item = usize> + '_> {
+        self.pairs.then(|| self.of(k).iter().map(|&e| (e & !WITHIN_SUPPORT) as usize))
     }
 }
 
@@ -111,8 +133,8 @@ pub struct HaloQuery<'a, T> {
 /// returns the inactive particles j that pair with an active i (|r_ij| < max(H_i, H_j), H_i
 /// the solved support), sorted: the walk the h solve makes anyway serves the halo too (its
 /// gather radius then covers the small-support threshold, and the few larger supports are
-/// looked up in their own grid). With `lists`, also returns the active particles'
-/// [`NeighbourLists`] for the gradient pass.
+/// looked up in their own grid). With `lists` (for the gradient pass) or `halo` (for the force
+/// pass, then reaching max(H_i, w)), also returns the active particles' [`NeighbourLists`].
 #[allow(clippy::too_many_arguments)]
 pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
     kernel: &K,
@@ -126,6 +148,7 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
 ) -> Result<(Vec<u32>, Option<NeighbourLists>), DriverError> {
     let limit = T::lit(0.5 * 0.999_999) * neighbours.domain().smallest_periodic_size();
     let weight = scheme.weight();
+    let listing = lists || halo.is_some();
     // Per piece of active particles: (h, derived) of each in order, their halo partners, and
     // their neighbour lists (one after another) with where each ends.
     type Piece<T> = (Vec<(T, Derived<T>)>, Vec<u32>, (Vec<u32>, Vec<usize>));
@@ -135,9 +158,10 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
         active
             .par_chunks(PIECE)
             .map_init(
-                || (Vec::new(), Columns::default()),
-                |(candidates, columns): &mut Buffers<T, D>, piece| {
+                || ((Vec::new(), Columns::default()), Vec::new()),
+                |((candidates, columns), listed): &mut (Buffers<T, D>, Vec<u32>), piece| {
                     let mut out: Piece<T> = (Vec::with_capacity(piece.len()), Vec::new(), Default::default());
+                    listed.clear();
                     for &i in piece {
                         let i = i as usize;
                         let pi = &work[i];
@@ -195,25 +219,27 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
                             .finish_density(&me, &sum)
                             .map_err(|source| DriverError::Scheme { id: ids[i], source })?;
                         out.0.push((h, d));
-                        if lists {
+                        if listing {
                             let support = kernel.support_radius(h);
-                            if support > reach {
+                            let cut = if halo.is_some() { support.max(neighbours.small_reach()) } else { support };
+                            if cut > reach {
                                 // The solve converged a hair beyond the gathered radius.
                                 candidates.clear();
-                                neighbours.gather_into(positions, i, support, candidates);
+                                neighbours.gather_into(positions, i, cut, candidates);
                             }
-                            // As a scan within the support keeps them (|r|² < H², r_ij as
+                            // As a scan within the radius keeps them (|r|² < H², r_ij as
                             // gathered), in the scan's order: cutting a wider gather keeps both.
-                            let (indices, ends) = &mut out.2;
-                            indices.extend(
-                                candidates
-                                    .iter()
-                                    .filter(|&&(j, d, _)| j != i && d.norm2() < support * support)
-                                    .map(|&(j, _, _)| j as u32),
-                            );
-                            ends.push(indices.len());
+                            let (cut2, support2) = (cut * cut, support * support);
+                            listed.extend(candidates.iter().filter(|&&(j, _, _)| j != i).filter_map(|&(j, d, _)| {
+                                let r2 = d.norm2();
+                                (r2 < cut2).then(|| j as u32 | if r2 < support2 { WITHIN_SUPPORT } else { 0 })
+                            }));
+                            out.2.1.push(listed.len());
                         }
                     }
+                    // Copied out at its length from the worker's buffer: grown from empty per
+                    // piece, the lists held up to twice their size through the force pass.
+                    out.2.0 = take_exact(listed);
                     // Neighbouring active particles share most partners: sets, not lists, go on.
                     out.1.sort_unstable();
                     out.1.dedup();
@@ -223,7 +249,8 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
             .collect()
     };
     let mut halo_set = Vec::new();
-    let mut neighbour_lists = lists.then(|| NeighbourLists { pieces: Vec::with_capacity(results.len()) });
+    let mut neighbour_lists =
+        listing.then(|| NeighbourLists { pieces: Vec::with_capacity(results.len()), pairs: halo.is_some() });
     let mut solved = active.iter();
     for r in results {
         let (piece, partners, piece_lists) = r?;
@@ -263,8 +290,7 @@ pub fn gradient_pass<T: Real, const D: usize, K: Kernel<T, D>>(
                 let i = i as usize;
                 let pi = &work[i];
                 let mut g = GradientSum::default();
-                for &j in lists.of(k) {
-                    let j = j as usize;
+                for j in lists.within_support(k) {
                     let d = domain.scanned_separation(positions[i], positions[j]);
                     let pair = Pair { r_ij: d, r: d.norm2().sqrt() };
                     g.add_neighbour(kernel, (pi, &derived[i]), (&work[j], &derived[j]), &pair);

@@ -14,6 +14,7 @@
 //! starts), for [`pair_heat::deliver`](crate::pair_heat::deliver) once the new bins are known
 //! (docs/equations.md §7.8).
 
+use crate::density::NeighbourLists;
 use crate::error::DriverError;
 use crate::neighbours::Neighbours;
 use crate::pair_heat::{Heated, HeatedPair, HeatedPiece};
@@ -82,7 +83,8 @@ type Piece<T, const D: usize> = (Vec<ForceSum<T, D>>, Vec<Vec<(usize, Force<T, D
 
 /// The summed pair forces on every particle of `active` (in increasing index order, as the
 /// event loop makes it; `slots` its [`ActiveSlots`]), `supports` the current support radii, at
-/// the event `clock`.
+/// the event `clock`. The pairs are those of a scan of the cells, taken from the density
+/// pass's `lists` when they reach the pair partners ([`NeighbourLists::pair_candidates`]).
 ///
 /// The pass is compiled for the [concrete](Scheme::concrete) scheme behind `scheme`: compiled
 /// for a run-time choice, the per-pair code held every scheme's force at once.
@@ -91,19 +93,21 @@ pub fn force_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
     kernel: &K,
     scheme: &S,
     neighbours: &Neighbours<T, D>,
+    lists: Option<&NeighbourLists>,
     p: &Particles<T, D>,
     supports: &[T],
     active: &[u32],
     slots: &ActiveSlots,
     clock: PairClock<'_>,
 ) -> Result<ForcePass<T, D>, DriverError> {
-    scheme.concrete(Pass { kernel, neighbours, p, supports, active, slots, clock })
+    scheme.concrete(Pass { kernel, neighbours, lists, p, supports, active, slots, clock })
 }
 
 /// [`force_pass`]'s arguments but the scheme.
 struct Pass<'a, T, const D: usize, K> {
     kernel: &'a K,
     neighbours: &'a Neighbours<T, D>,
+    lists: Option<&'a NeighbourLists>,
     p: &'a Particles<T, D>,
     supports: &'a [T],
     active: &'a [u32],
@@ -116,7 +120,7 @@ impl<T: Real, const D: usize, K: Kernel<T, D>> SchemeVisitor<T, D> for Pass<'_, 
 
     /// [`force_pass`] for a concrete scheme.
     fn visit<S: Scheme<T, D>>(self, scheme: &S) -> Self::Output {
-        let Pass { kernel, neighbours, p, supports, active, slots, clock } = self;
+        let Pass { kernel, neighbours, lists, p, supports, active, slots, clock } = self;
         debug_assert!(active.windows(2).all(|w| w[0] < w[1]), "active particles in increasing order");
         let gradients = scheme.needs_gradients();
         let heats = scheme.heats_by_pairs();
@@ -136,7 +140,8 @@ impl<T: Real, const D: usize, K: Kernel<T, D>> SchemeVisitor<T, D> for Pass<'_, 
                 pairs: 0,
             };
             let mut error = None;
-            neighbours.for_each_pair_buffered(&p.positions, supports, i, candidates, |j, d| {
+            let listed = lists.and_then(|l| l.pair_candidates(slots.slot(i).expect("i is active")));
+            let each = |j: usize, d: Vector<T, D>| {
                 let b = p.steps[j].bin;
                 sum.finest_neighbour = sum.finest_neighbour.max(b);
                 sum.coarsest_neighbour = sum.coarsest_neighbour.min(b);
@@ -165,7 +170,11 @@ impl<T: Real, const D: usize, K: Kernel<T, D>> SchemeVisitor<T, D> for Pass<'_, 
                     }
                     Err(source) => error = Some(DriverError::Scheme { id: p.ids[i], source }),
                 }
-            });
+            };
+            match listed {
+                Some(listed) => neighbours.for_each_pair_listed(&p.positions, supports, i, listed, each),
+                None => neighbours.for_each_pair_buffered(&p.positions, supports, i, candidates, each),
+            }
             sums.push(sum);
             error.map_or(Ok(()), Err::<(), DriverError>)
         };

@@ -8,7 +8,7 @@
 //! blast bubble) are found from the small grid of large particles within the largest such
 //! support.
 
-use crate::cells::{CellGrid, PairReach, PositionColumns, SubGrid};
+use crate::cells::{CellGrid, Keep, PairReach, PositionColumns, SubGrid};
 use crate::domain::Domain;
 use gdisph_kernel::{Real, Vector};
 use rayon::prelude::*;
@@ -260,6 +260,35 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
         }
         self.for_each_large_reaching(positions, supports, i, h_i, f);
     }
+
+    /// [`for_each_pair`](Self::for_each_pair) in the same order, the small partners taken from
+    /// `listed` (in the scan's order, a superset of those within max(H_i, H_j) with H_j at most
+    /// [`small_reach`](Self::small_reach), as the density pass lists them) instead of a scan of
+    /// the cells, their separations redone as the scan forms them
+    /// ([`Domain::scanned_separation`]): the same pairs and the same r_ij bit for bit unless the
+    /// scan wraps the whole box.
+    #[inline]
+    pub fn for_each_pair_listed(
+        &self,
+        positions: &[Vector<T, D>],
+        supports: &[T],
+        i: usize,
+        listed: impl Iterator<Item = usize>,
+        mut f: impl FnMut(usize, Vector<T, D>),
+    ) {
+        let h_i = supports[i];
+        let pairs = PairReach { own2: h_i * h_i, supports, small: self.grid.width() };
+        let (domain, x_i) = (self.grid.domain(), positions[i]);
+        // A branch per entry, not a scan's bit mask over blocks: the mask took more
+        // instructions (2 % of a run) than the mispredictions it saved.
+        for j in listed {
+            let d = domain.scanned_separation(x_i, positions[j]);
+            if pairs.keeps(j, d.norm2()) {
+                f(j, d);
+            }
+        }
+        self.for_each_large_reaching(positions, supports, i, h_i, f);
+    }
 }
 
 #[cfg(test)]
@@ -309,17 +338,33 @@ mod tests {
         let (nb, order) = Neighbours::build(&domain, &positions, &supports);
         let x: Vec<Vector<f64, 2>> = order.iter().map(|&i| positions[i as usize]).collect();
         let h: Vec<f64> = order.iter().map(|&i| supports[i as usize]).collect();
+        let mut listed_checks = 0;
         for i in 0..n {
             let mut found = Vec::new();
             nb.for_each_pair(&x, &h, i, |j, _| found.push(j));
             let mut buffered = Vec::new();
-            nb.for_each_pair_buffered(&x, &h, i, &mut Vec::new(), |j, _| buffered.push(j));
-            assert_eq!(found, buffered, "particle {i}: the two forms in the same order");
+            nb.for_each_pair_buffered(&x, &h, i, &mut Vec::new(), |j, d| buffered.push((j, d)));
+            assert_eq!(found, buffered.iter().map(|p| p.0).collect::<Vec<_>>(), "particle {i}: the two forms");
+            // From a list as the density pass makes it (a wider gather cut to max(H_i, w)): the
+            // same pairs, in the same order, with the same separations bit for bit; for the
+            // small i, whose wider gather does not wrap this small box (the large ones' does).
+            let cut = h[i].max(nb.small_reach());
+            if h[i] <= nb.small_reach() {
+                let mut gathered = Vec::new();
+                nb.gather_into(&x, i, 1.25 * cut, &mut gathered);
+                let listed = gathered.iter().filter(|&&(j, d, _)| j != i && d.norm2() < cut * cut).map(|c| c.0);
+                let mut from_list = Vec::new();
+                nb.for_each_pair_listed(&x, &h, i, listed, |j, d| from_list.push((j, d)));
+                assert_eq!(from_list, buffered, "particle {i}: from the list");
+                listed_checks += usize::from(buffered.iter().any(|&(j, _)| h[j] > h[i]));
+            }
             found.sort();
             let mut expected: Vec<usize> =
                 (0..n).filter(|&j| j != i && domain.minimum_image(x[i] - x[j]).norm() < h[i].max(h[j])).collect();
             expected.sort();
             assert_eq!(found, expected, "particle {i}");
         }
+        // Lists that must reach partners beyond the query's own support.
+        assert!(listed_checks > n / 2, "{listed_checks} small queries with larger partners");
     }
 }

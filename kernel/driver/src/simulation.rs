@@ -407,14 +407,23 @@ impl<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>> Simulation<T, D,
         }
         // Solved supports may have outgrown the cells.
         self.neighbours.resupport(&self.p.positions, &self.supports, active);
-        if let Some(lists) = lists {
-            gradient_pass(&self.kernel, &self.neighbours, &mut self.p, active, &lists);
+        if let (Some(lists), true) = (&lists, gradients) {
+            gradient_pass(&self.kernel, &self.neighbours, &mut self.p, active, lists);
         }
         let middle = Instant::now();
         self.counters.seconds_density += (middle - start).as_secs_f64();
         let clock = PairClock { line: &self.line, now: self.now };
-        let (sums, heated) =
-            force_pass(&self.kernel, &self.scheme, &self.neighbours, &self.p, &self.supports, active, slots, clock)?;
+        let (sums, heated) = force_pass(
+            &self.kernel,
+            &self.scheme,
+            &self.neighbours,
+            lists.as_ref(),
+            &self.p,
+            &self.supports,
+            active,
+            slots,
+            clock,
+        )?;
         self.heated = (!heated.is_empty()).then_some(heated);
         self.counters.seconds_force += middle.elapsed().as_secs_f64();
         self.counters.steps += 1;
@@ -677,8 +686,15 @@ fn validate<T: Real, const D: usize>(
     t_begin: f64,
     t_end: f64,
 ) -> Result<(), DriverError> {
-    if particles.is_empty() || particles.len() != ids.len() || particles.len() > u32::MAX as usize {
+    if particles.is_empty() || particles.len() != ids.len() {
         return Err(DriverError::InvalidInitialConditions("the particle set is empty or its ids do not match".into()));
+    }
+    if particles.len() > crate::problems::MAX_PARTICLES {
+        return Err(DriverError::InvalidInitialConditions(format!(
+            "{} particles, more than the limit of {} (2^31)",
+            particles.len(),
+            crate::problems::MAX_PARTICLES
+        )));
     }
     if !(t_begin.is_finite() && t_end.is_finite() && t_end > t_begin) {
         return Err(DriverError::InvalidInitialConditions(format!("the run [{t_begin}, {t_end}] is empty")));
@@ -794,6 +810,38 @@ mod tests {
             assert_eq!(format!("{:?}", g.finish()), format!("{:?}", p.gradients[i]), "particle {i}");
         }
         assert!(across > 1000, "{across} pairs across a periodic face");
+    }
+
+    /// The force pass over the density pass's lists finds the pairs a scan of the cells finds,
+    /// in its order and with its separations: the sums are the scan's bit for bit (a third of
+    /// the particles active, the rest refreshed, GDISPH's pair heating on).
+    #[test]
+    fn the_forces_over_the_density_lists_equal_a_fresh_scan_s() {
+        let mut sim = sedov_with(12, Reconstruction::SecondOrder { reach: Reconstruction::DEFAULT_REACH });
+        sim.scheme.share = 0.8;
+        sim.advance_to(0.03, |_| {}).unwrap();
+        assert!(sim.counters().steps > 3, "{:?}", sim.counters());
+        // What makes the density pass list the pair partners: the halo is refreshed.
+        assert!(Scheme::<f64, 3>::weight(&sim.scheme) == Weight::InternalEnergy && !sim.config.global_dt);
+        let active: Vec<u32> = (0..sim.len() as u32).filter(|k| k % 3 == 0).collect();
+        let listed = sim.evaluate(&active).unwrap();
+        let clock = PairClock { line: &sim.line, now: sim.now };
+        let (scanned, _) = force_pass(
+            &sim.kernel,
+            &sim.scheme,
+            &sim.neighbours,
+            None,
+            &sim.p,
+            &sim.supports,
+            &active,
+            &sim.slots,
+            clock,
+        )
+        .unwrap();
+        assert_eq!(listed.len(), active.len());
+        for (k, (a, b)) in listed.iter().zip(&scanned).enumerate() {
+            assert_eq!(format!("{a:?}"), format!("{b:?}"), "active particle {k}");
+        }
     }
 
     #[test]

@@ -74,7 +74,9 @@ pub fn fill<const D: usize>(region: &Region<D>, rho: f64, mass: f64) -> Result<V
 /// The most particles a problem's initial conditions may have: 2³¹ (2 147 483 648). The driver
 /// keeps of the order of a kilobyte per particle, so a larger set could not be run on any machine
 /// this code targets; a request above it (`n = 100000` in 3D asks for 10¹⁵) is refused as
-/// invalid input before anything is allocated, rather than aborting in the allocator.
+/// invalid input before anything is allocated, rather than aborting in the allocator. The
+/// driver refuses larger initial conditions too: its neighbour lists keep a flag in the top bit
+/// of a 32-bit index.
 pub const MAX_PARTICLES: usize = 1 << 31;
 
 /// The error for a request of more than [`MAX_PARTICLES`] particles; `what` says how many.
