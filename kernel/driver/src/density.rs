@@ -78,8 +78,8 @@ impl<T: Real, const D: usize> Columns<T, D> {
 /// density pass gathered the halo, within max(H_i, w) (w the cells' width, the largest support
 /// a scan tests on the partner's side): every small partner j of a force pair, |r_ij| <
 /// max(H_i, H_j) ([`pair_candidates`](Self::pair_candidates)). The density pass's gather
-/// already holds them, and the gradient and force passes' own scans of the cells were a third
-/// and a quarter of the driver's neighbour search. Their sums are then those of the scans bit
+/// already holds them, and the gradient and force passes' own scans of the cells were 8 % and
+/// 11 % of a 3D Sedov run. Their sums are then those of the scans bit
 /// for bit, except on a grid so coarse (about three cells across) that the density pass's
 /// wider search wraps the whole box: its candidates then come in another order, and the sums
 /// differ in the last bits.
@@ -223,7 +223,8 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
                             let support = kernel.support_radius(h);
                             let cut = if halo.is_some() { support.max(neighbours.small_reach()) } else { support };
                             if cut > reach {
-                                // The solve converged a hair beyond the gathered radius.
+                                // The solve converged a hair beyond the gathered radius
+                                // (or that radius was capped below the cells' width).
                                 candidates.clear();
                                 neighbours.gather_into(positions, i, cut, candidates);
                             }
