@@ -197,9 +197,9 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
                             }
                         };
                         let me = Particle { h, ..*pi };
+                        let support = kernel.support_radius(h);
                         let partners = &mut out.1;
                         if let Some(q) = halo {
-                            let support = kernel.support_radius(h);
                             partners.extend(
                                 candidates
                                     .iter()
@@ -220,7 +220,6 @@ pub fn density_pass<T: Real, const D: usize, K: Kernel<T, D>, S: Scheme<T, D>>(
                             .map_err(|source| DriverError::Scheme { id: ids[i], source })?;
                         out.0.push((h, d));
                         if listing {
-                            let support = kernel.support_radius(h);
                             let cut = if halo.is_some() { support.max(neighbours.small_reach()) } else { support };
                             if cut > reach {
                                 // The solve converged a hair beyond the gathered radius

@@ -213,6 +213,14 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
         }
     }
 
+    /// The test the pair queries of a particle with support `h_i` apply to the small
+    /// candidates: within H_i, or within their own H_j ≤ the cells' width (the larger ones
+    /// come from [`for_each_large_reaching`](Self::for_each_large_reaching)).
+    #[inline(always)]
+    fn pair_reach<'a>(&self, supports: &'a [T], h_i: T) -> PairReach<'a, T> {
+        PairReach { own2: h_i * h_i, supports, small: self.grid.width() }
+    }
+
     /// Calls `f(j, r_ij)` once for every j ≠ i with |r_ij| < max(H_i, H_j), `supports` the
     /// current support radii H.
     #[inline]
@@ -223,9 +231,8 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
         i: usize,
         mut f: impl FnMut(usize, Vector<T, D>),
     ) {
-        let w = self.grid.width();
-        let h_i = supports[i];
-        let pairs = PairReach { own2: h_i * h_i, supports, small: w };
+        let (w, h_i) = (self.grid.width(), supports[i]);
+        let pairs = self.pair_reach(supports, h_i);
         self.grid.for_each_pair_within(positions, positions[i], h_i.max(w), self.drift, pairs, |j, d| {
             if j != i {
                 f(j, d);
@@ -247,11 +254,10 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
         buffer: &mut Vec<(usize, Vector<T, D>, T)>,
         mut f: impl FnMut(usize, Vector<T, D>),
     ) {
-        let w = self.grid.width();
-        let h_i = supports[i];
+        let (w, h_i) = (self.grid.width(), supports[i]);
         buffer.clear();
         debug_assert_eq!(self.columns.len(), positions.len(), "positions not recorded");
-        let pairs = PairReach { own2: h_i * h_i, supports, small: w };
+        let pairs = self.pair_reach(supports, h_i);
         self.grid.gather_pairs_squared(&self.columns, positions[i], h_i.max(w), self.drift, pairs, buffer);
         for &(j, d, _) in buffer.iter() {
             if j != i {
@@ -277,7 +283,7 @@ impl<T: Real, const D: usize> Neighbours<T, D> {
         mut f: impl FnMut(usize, Vector<T, D>),
     ) {
         let h_i = supports[i];
-        let pairs = PairReach { own2: h_i * h_i, supports, small: self.grid.width() };
+        let pairs = self.pair_reach(supports, h_i);
         let (domain, x_i) = (self.grid.domain(), positions[i]);
         // A branch per entry, not a scan's bit mask over blocks: the mask took more
         // instructions (2 % of a run) than the mispredictions it saved.
